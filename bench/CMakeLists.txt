@@ -1,0 +1,19 @@
+# One Google Benchmark executable per bench/*_bench.cpp, named after the file. Each file
+# provides its own main() with BENCHMARK_MAIN(). Always optimised (-O3 -DNDEBUG),
+# whatever the build type. Benchmarks are not registered as tests.
+file(GLOB hevsim_bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
+list(SORT hevsim_bench_sources)
+if(NOT hevsim_bench_sources)
+  return()
+endif()
+
+find_package(benchmark REQUIRED)
+
+foreach(source IN LISTS hevsim_bench_sources)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} "${source}")
+  target_link_libraries(${name} PRIVATE benchmark::benchmark)
+  hevsim_add_program(${name})
+  target_compile_options(${name} PRIVATE -O3)
+  target_compile_definitions(${name} PRIVATE NDEBUG)
+endforeach()

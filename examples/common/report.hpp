@@ -1,0 +1,213 @@
+#pragma once
+// Shared by the example programs: where the data lives, the thesis's
+// published numbers next to hevsim's, tables, JSON records and the
+// --check / --json command line.
+#include <hevsim/hevsim.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace report {
+
+/// data/ of the source tree (compiled in), unless HEVSIM_DATA says otherwise.
+inline std::string data_dir() {
+  if (const char* env = std::getenv("HEVSIM_DATA")) return env;
+#ifdef HEVSIM_DATA_DIR
+  return HEVSIM_DATA_DIR;
+#else
+  return "data";
+#endif
+}
+inline std::string data(const std::string& rel) { return data_dir() + "/" + rel; }
+
+/// The thesis's cycles: FTP with its hot soak (the thesis's "FUDS"), HWFET,
+/// US06 and 500-s steady speeds.
+inline hevsim::drive_cycle ftp_with_soak() {
+  hevsim::io::cycle_options o;
+  o.name = "ftp75";
+  o.key_on_file = data("cycles/ftp75_key_on.csv");
+  o.cold_start = true;
+  return hevsim::io::load_cycle(data("cycles/ftp75.csv"), o);
+}
+inline hevsim::drive_cycle cycle(const std::string& name) { return hevsim::io::load_cycle(data("cycles/" + name + ".csv")); }
+inline hevsim::drive_cycle steady_mph(double mph) {
+  return hevsim::steady_speed(mph * hevsim::units::mph, 500.0, 1.0, "steady_" + std::to_string(static_cast<int>(mph)) + "mph");
+}
+
+/// One row of a thesis table: the cycle, its label, and the published values.
+struct published {
+  std::string cycle;              ///< cycle name as in run_result::cycle
+  std::string label;              ///< as the thesis names it ("FUDS", "45 mph", ...)
+  std::optional<double> actual;   ///< measured / published test value
+  std::optional<double> thesis;   ///< the thesis's simulation
+};
+
+/// A vehicle's runs and its published numbers.
+struct vehicle_report {
+  std::string id;
+  std::string title;
+  std::string quantity = "mpge";  ///< what the table compares
+  std::vector<published> rows;
+  std::vector<hevsim::run_result> runs;
+
+  [[nodiscard]] const hevsim::run_result* find(const std::string& cycle, const std::string& variant) const {
+    for (const auto& r : runs)
+      if (r.cycle == cycle && r.variant == variant) return &r;
+    return nullptr;
+  }
+};
+
+inline std::string fmt(std::optional<double> v, int prec = 1) {
+  if (!v || !std::isfinite(*v)) return "–";
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(prec) << *v;
+  return os.str();
+}
+inline std::optional<double> pct(std::optional<double> v, std::optional<double> ref) {
+  if (!v || !ref || *ref == 0.0) return std::nullopt;
+  return 100.0 * (*v - *ref) / *ref;
+}
+inline std::string fmt_pct(std::optional<double> v) {
+  if (!v) return "–";
+  std::ostringstream os;
+  os << std::showpos << std::fixed << std::setprecision(1) << *v << " %";
+  return os.str();
+}
+
+inline std::optional<double> mpge_of(const hevsim::run_result* r) {
+  if (!r) return std::nullopt;
+  return r->mpge();
+}
+
+/// The thesis table in Markdown: thesis sim, actual, hevsim thesis, hevsim
+/// default, and the errors.
+inline void print_table(std::ostream& os, const vehicle_report& v) {
+  os << "### " << v.title << " (`" << v.id << "`)\n\n";
+  os << "| cycle | thesis sim | actual | hevsim thesis | hevsim default | thesis variant vs thesis sim | default vs actual | "
+        "default vs thesis sim |\n";
+  os << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& row : v.rows) {
+    const auto t = mpge_of(v.find(row.cycle, "thesis"));
+    const auto d = mpge_of(v.find(row.cycle, "default"));
+    os << "| " << row.label << " | " << fmt(row.thesis) << " | " << fmt(row.actual) << " | " << fmt(t) << " | "
+       << fmt(d) << " | " << fmt_pct(pct(t, row.thesis)) << " | " << fmt_pct(pct(d, row.actual)) << " | "
+       << fmt_pct(pct(d, row.thesis)) << " |\n";
+  }
+  os << "\n";
+}
+
+/// Counters and balance of every run, for the reader who wants to see the limits.
+inline void print_limits(std::ostream& os, const vehicle_report& v) {
+  os << "| cycle | variant | distance mi | fuel MJ | L/100 km | mean engine η | shifts | reversals ≤3 s | "
+        "trace missed s | WOT-limited s | map edge s | thesis fallback s | balance residual |\n";
+  os << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : v.runs) {
+    const auto& c = r.counters;
+    char res[32];
+    std::snprintf(res, sizeof res, "%.1e", r.balance_residual());
+    os << "| " << r.cycle << " | " << r.variant << " | " << fmt(r.distance_mi(), 3) << " | " << fmt(r.fuel_J / 1e6, 2)
+       << " | " << fmt(r.l_per_100km(), 2) << " | " << fmt(r.mean_engine_efficiency(), 3) << " | " << c.shifts.steps
+       << " | " << c.shift_reversals.steps << " | " << fmt(c.trace_missed.seconds, 0) << " | "
+       << fmt(c.engine_torque_limit.seconds, 0) << " | " << fmt(c.engine_map_clamped.seconds, 0) << " | "
+       << fmt(c.thesis_fallback.seconds, 0) << " | " << res << " |\n";
+  }
+  os << "\n";
+}
+
+/// One machine-readable record per run.
+inline nlohmann::json to_json(const hevsim::run_result& r) {
+  nlohmann::json j;
+  j["vehicle"] = r.vehicle;
+  j["cycle"] = r.cycle;
+  j["variant"] = r.variant;
+  j["distance_mi"] = r.distance_mi();
+  j["distance_m"] = r.distance_m;
+  j["fuel_J"] = r.fuel_J;
+  j["fuel_L"] = r.fuel_L;
+  j["mpge"] = r.mpge();
+  j["l_per_100km"] = r.l_per_100km();
+  j["mean_engine_efficiency"] = r.mean_engine_efficiency();
+  j["balance_residual"] = r.balance_residual();
+  j["mile_m"] = r.conventions.mile_m;
+  j["gallon_J"] = r.conventions.gallon_J;
+  nlohmann::json led;
+  hevsim::detail::for_each_member(r.ledger.sources, [&](const char* n, double v) { led["sources"][n] = v; });
+  hevsim::detail::for_each_member(r.ledger.sinks, [&](const char* n, double v) { led["sinks"][n] = v; });
+  hevsim::detail::for_each_member(r.ledger.stored, [&](const char* n, double v) { led["stored"][n] = v; });
+  j["ledger_J"] = led;
+  hevsim::detail::for_each_member(r.counters, [&](const char* n, const hevsim::limit_counter& c) {
+    j["limits"][n] = {{"steps", c.steps}, {"seconds", c.seconds}, {"worst", c.worst}, {"energy_J", c.energy_J}};
+  });
+  return j;
+}
+
+/// Checks every run: finite numbers and a closed energy balance.
+inline bool check(const vehicle_report& v, std::ostream& err) {
+  bool ok = true;
+  for (const auto& r : v.runs) {
+    const bool finite = std::isfinite(r.fuel_J) && std::isfinite(r.distance_m) && std::isfinite(r.mpge()) &&
+                        std::isfinite(r.ledger.residual());
+    if (!finite || !(r.balance_residual() < 1e-9) || !(r.distance_m > 0.0)) {
+      err << v.id << " " << r.cycle << " " << r.variant << ": finite=" << finite
+          << " balance residual=" << r.balance_residual() << "\n";
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+/// The command line every example shares: `--check` (verify, print
+/// little), `--json FILE` (write the run records).
+inline int example_main(int argc, char** argv, const std::function<std::vector<vehicle_report>()>& run) {
+  bool check_only = false;
+  std::string json_path;
+  for (int a = 1; a < argc; ++a) {
+    if (std::strcmp(argv[a], "--check") == 0) check_only = true;
+    else if (std::strcmp(argv[a], "--json") == 0 && a + 1 < argc) json_path = argv[++a];
+    else {
+      std::cerr << "usage: " << argv[0] << " [--check] [--json FILE]\n";
+      return 2;
+    }
+  }
+  try {
+    const auto reports = run();
+    bool ok = true;
+    nlohmann::json records = nlohmann::json::array();
+    for (const auto& v : reports) {
+      print_table(std::cout, v);
+      if (!check_only) print_limits(std::cout, v);
+      ok = check(v, std::cerr) && ok;
+      for (const auto& r : v.runs) records.push_back(to_json(r));
+    }
+    if (!json_path.empty()) {
+      std::ofstream f(json_path);
+      if (!f) {
+        std::cerr << "cannot write " << json_path << "\n";
+        return 1;
+      }
+      f << records.dump(2) << "\n";
+    }
+    if (!ok) {
+      std::cerr << "check failed\n";
+      return 1;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace report

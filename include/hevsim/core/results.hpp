@@ -1,0 +1,113 @@
+#pragma once
+/// @file
+/// What a run reports: distance, fuel, the energy ledger, and counters of
+/// every limit the vehicle hit.
+#include <boost/hana/define_struct.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+
+#include <hevsim/core/ledger.hpp>
+#include <hevsim/core/units.hpp>
+
+namespace hevsim {
+
+/// Counts how often a limit was hit: steps, seconds, the worst excess and
+/// the energy it cost (not delivered, or delivered from nowhere).
+struct limit_counter {
+  std::size_t steps = 0;
+  double seconds = 0.0;
+  double worst = 0.0;     ///< largest excess seen, in the unit of the limit (W, N·m, ...)
+  double energy_J = 0.0;  ///< energy involved, J (e.g. not delivered)
+
+  void hit(double excess, double dt_s, double energy_J_ = 0.0) noexcept {
+    ++steps;
+    seconds += dt_s;
+    worst = std::max(worst, excess);
+    energy_J += energy_J_;
+  }
+};
+
+/// What a powertrain step reports besides its flows: the limits it hit.
+/// Every flag left false and every number 0 means a clean step.
+struct step_events {
+  double unserved_W = 0.0;          ///< demand not delivered (W); > 0 means the trace was missed
+  bool engine_torque_limited = false;  ///< demand above the full-load torque
+  double engine_torque_excess_Nm = 0.0;
+  bool engine_map_extrapolated = false;  ///< look-up extrapolated (e.g. below the lowest torque row)
+  bool engine_map_clamped = false;       ///< look-up held at a map edge (outside the data)
+  bool thesis_fallback = false;          ///< the thesis look-up returned a hard-coded fallback
+  bool fuel_free_output = false;         ///< thesis defect: crankshaft power with zero fuel
+  bool engine_on = false;
+  bool shifted = false;
+  bool shift_reversal = false;  ///< a shift that undoes one made within the reversal window
+};
+
+/// Limit counters of a run, named so reports and JSON list them all.
+struct run_counters {
+  BOOST_HANA_DEFINE_STRUCT(run_counters,
+    (limit_counter, trace_missed),          ///< excess in W; energy not delivered
+    (limit_counter, engine_torque_limit),   ///< excess in N·m
+    (limit_counter, engine_map_extrapolated),
+    (limit_counter, engine_map_clamped),
+    (limit_counter, thesis_fallback),
+    (limit_counter, fuel_free_output),
+    (limit_counter, engine_on),
+    (limit_counter, shifts),
+    (limit_counter, shift_reversals)
+  );
+
+  void record(const step_events& e, double dt_s) noexcept {
+    if (e.unserved_W > 0.0) trace_missed.hit(e.unserved_W, dt_s, e.unserved_W * dt_s);
+    if (e.engine_torque_limited) engine_torque_limit.hit(e.engine_torque_excess_Nm, dt_s);
+    if (e.engine_map_extrapolated) engine_map_extrapolated.hit(0.0, dt_s);
+    if (e.engine_map_clamped) engine_map_clamped.hit(0.0, dt_s);
+    if (e.thesis_fallback) thesis_fallback.hit(0.0, dt_s);
+    if (e.fuel_free_output) fuel_free_output.hit(0.0, dt_s);
+    if (e.engine_on) engine_on.hit(0.0, dt_s);
+    if (e.shifted) shifts.hit(0.0, dt_s);
+    if (e.shift_reversal) shift_reversals.hit(0.0, dt_s);
+  }
+};
+
+/// Reporting conventions of a variant: how long a mile is and how much
+/// energy a gallon of gasoline equivalent holds.
+struct reporting_units {
+  double mile_m = units::mile;
+  double gallon_J = units::gasoline_gallon_epa_J;
+};
+
+/// The result of one simulated run.
+struct run_result {
+  std::string vehicle;  ///< example id, e.g. "vw_passat_1996"
+  std::string cycle;    ///< cycle name
+  std::string variant;  ///< "thesis", "default", ...
+  reporting_units conventions{};
+  double duration_s = 0.0;
+  double distance_m = 0.0;            ///< Σ V·dt over the samples the model drove
+  double fuel_J = 0.0;                ///< fuel energy (LHV)
+  double fuel_L = 0.0;                ///< fuel volume, L (actual fuel, not gasoline-equivalent)
+  double engine_output_J = 0.0;       ///< crankshaft energy delivered (positive part)
+  energy_ledger ledger{};
+  run_counters counters{};
+
+  [[nodiscard]] double distance_mi() const noexcept { return distance_m / conventions.mile_m; }
+  /// Miles per gallon of gasoline equivalent (fuel energy only).
+  [[nodiscard]] double mpge() const noexcept {
+    return fuel_J > 0.0 ? distance_mi() / (fuel_J / conventions.gallon_J) : std::numeric_limits<double>::infinity();
+  }
+  /// Actual fuel volume per distance, L/100 km.
+  [[nodiscard]] double l_per_100km() const noexcept {
+    return distance_m > 0.0 ? fuel_L / (distance_m / 1e5) : std::numeric_limits<double>::quiet_NaN();
+  }
+  [[nodiscard]] double balance_residual() const noexcept { return ledger.relative_residual(); }
+  /// Mean engine efficiency: crankshaft energy out / fuel energy in.
+  [[nodiscard]] double mean_engine_efficiency() const noexcept {
+    return fuel_J > 0.0 ? engine_output_J / fuel_J : 0.0;
+  }
+};
+
+}  // namespace hevsim

@@ -1,0 +1,28 @@
+#pragma once
+/// @file
+/// Everything in hevsim.
+#include <hevsim/version.hpp>
+
+#include <hevsim/core/cycle.hpp>
+#include <hevsim/core/error.hpp>
+#include <hevsim/core/ledger.hpp>
+#include <hevsim/core/recorder.hpp>
+#include <hevsim/core/results.hpp>
+#include <hevsim/core/road_load.hpp>
+#include <hevsim/core/simulate.hpp>
+#include <hevsim/core/table.hpp>
+#include <hevsim/core/units.hpp>
+
+#include <hevsim/components/cold_start.hpp>
+#include <hevsim/components/engine_data.hpp>
+#include <hevsim/components/gearbox.hpp>
+#include <hevsim/components/map_engine.hpp>
+#include <hevsim/components/thesis_lookup.hpp>
+
+#include <hevsim/control/shift.hpp>
+
+#include <hevsim/powertrains/conventional.hpp>
+
+#include <hevsim/io/csv.hpp>
+#include <hevsim/io/cycle_io.hpp>
+#include <hevsim/io/json_data.hpp>

@@ -1,0 +1,117 @@
+#pragma once
+/// @file
+/// Loading component data from the JSON files in data/ (see data/README.md
+/// for their layout): engine fuel maps for now.
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include <hevsim/components/engine_data.hpp>
+#include <hevsim/core/error.hpp>
+
+namespace hevsim::io {
+
+namespace detail {
+using hevsim::detail::concat;
+
+[[nodiscard]] inline nlohmann::json read_json(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw data_error(concat(path, ": cannot open file"));
+  try {
+    return nlohmann::json::parse(f);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw data_error(concat(path, ": not valid JSON: ", e.what()));
+  }
+}
+
+[[nodiscard]] inline const nlohmann::json& field(const nlohmann::json& j, const std::string& path, const char* key) {
+  if (!j.is_object() || !j.contains(key)) throw data_error(concat(path, ": field '", key, "' missing"));
+  return j.at(key);
+}
+
+[[nodiscard]] inline double number(const nlohmann::json& j, const std::string& path, const char* key) {
+  const auto& v = field(j, path, key);
+  if (!v.is_number()) throw data_error(concat(path, ": field '", key, "' must be a number, is ", v.dump()));
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw data_error(concat(path, ": field '", key, "' is not finite"));
+  return x;
+}
+
+[[nodiscard]] inline Eigen::VectorXd vector(const nlohmann::json& j, const std::string& path, const char* key) {
+  const auto& v = field(j, path, key);
+  if (!v.is_array() || v.empty()) throw data_error(concat(path, ": field '", key, "' must be a non-empty array"));
+  Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!v[k].is_number())
+      throw data_error(concat(path, ": field '", key, "'[", k, "] must be a number, is ", v[k].dump()));
+    out[static_cast<Eigen::Index>(k)] = v[k].get<double>();
+  }
+  return out;
+}
+
+/// A rows × cols matrix from an array of arrays; each row must have `cols` numbers.
+[[nodiscard]] inline Eigen::MatrixXd matrix(const nlohmann::json& j, const std::string& path, const char* key,
+                                            Eigen::Index rows, Eigen::Index cols) {
+  const auto& v = field(j, path, key);
+  if (!v.is_array() || static_cast<Eigen::Index>(v.size()) != rows)
+    throw data_error(concat(path, ": field '", key, "' must have ", rows, " rows, has ",
+                            v.is_array() ? static_cast<long long>(v.size()) : -1LL));
+  Eigen::MatrixXd m(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const auto& r = v[static_cast<std::size_t>(i)];
+    if (!r.is_array() || static_cast<Eigen::Index>(r.size()) != cols)
+      throw data_error(concat(path, ": field '", key, "' row ", i, " must have ", cols, " values, has ",
+                              r.is_array() ? static_cast<long long>(r.size()) : -1LL));
+    for (Eigen::Index c = 0; c < cols; ++c) {
+      const auto& x = r[static_cast<std::size_t>(c)];
+      if (!x.is_number())
+        throw data_error(concat(path, ": field '", key, "'[", i, "][", c, "] must be a number, is ", x.dump()));
+      m(i, c) = x.get<double>();
+    }
+  }
+  return m;
+}
+}  // namespace detail
+
+/// Loads an engine fuel map (kind "engine"): speed_rad_s, torque_Nm,
+/// fuel_rate_g_per_s[torque][speed], max_torque_speed_rad_s, max_torque_Nm,
+/// closed_throttle_torque_Nm, fuel_lhv_J_per_g, fuel_density_g_per_L,
+/// displacement_L, and idle_speed_rad_s (number or null).
+/// @throws data_error naming the file and field if one is missing, of the
+/// wrong type or shape, or not finite. Axis order and table values are
+/// validated again when a map_engine is built from the data.
+[[nodiscard]] inline engine_map_data load_engine_map(const std::string& path) {
+  using namespace detail;
+  const nlohmann::json j = read_json(path);
+  const auto& kind = field(j, path, "kind");
+  if (kind != "engine") throw data_error(concat(path, ": field 'kind' must be \"engine\", is ", kind.dump()));
+  engine_map_data d;
+  d.id = field(j, path, "id").get<std::string>();
+  d.fuel = j.value("fuel", std::string("unknown"));
+  d.displacement_L = number(j, path, "displacement_L");
+  d.speed_rad_s = vector(j, path, "speed_rad_s");
+  d.torque_Nm = vector(j, path, "torque_Nm");
+  d.fuel_rate_g_per_s = matrix(j, path, "fuel_rate_g_per_s", d.torque_Nm.size(), d.speed_rad_s.size());
+  d.curve_speed_rad_s = vector(j, path, "max_torque_speed_rad_s");
+  d.max_torque_Nm = vector(j, path, "max_torque_Nm");
+  d.closed_throttle_torque_Nm = vector(j, path, "closed_throttle_torque_Nm");
+  if (d.max_torque_Nm.size() != d.curve_speed_rad_s.size() ||
+      d.closed_throttle_torque_Nm.size() != d.curve_speed_rad_s.size())
+    throw data_error(concat(path, ": max_torque_Nm (", d.max_torque_Nm.size(), ") and closed_throttle_torque_Nm (",
+                            d.closed_throttle_torque_Nm.size(), ") must match max_torque_speed_rad_s (",
+                            d.curve_speed_rad_s.size(), ")"));
+  d.lhv_J_per_g = number(j, path, "fuel_lhv_J_per_g");
+  d.density_g_per_L = number(j, path, "fuel_density_g_per_L");
+  if (j.contains("idle_speed_rad_s") && !j["idle_speed_rad_s"].is_null())
+    d.idle_speed_rad_s = number(j, path, "idle_speed_rad_s");
+  if (!(d.displacement_L > 0.0)) throw data_error(concat(path, ": displacement_L must be > 0, is ", d.displacement_L));
+  if (!(d.lhv_J_per_g > 0.0)) throw data_error(concat(path, ": fuel_lhv_J_per_g must be > 0, is ", d.lhv_J_per_g));
+  if (!(d.density_g_per_L > 0.0))
+    throw data_error(concat(path, ": fuel_density_g_per_L must be > 0, is ", d.density_g_per_L));
+  return d;
+}
+
+}  // namespace hevsim::io

@@ -1,0 +1,374 @@
+#pragma once
+/// @file
+/// The conventional powertrain: engine → clutch → stepped gearbox → final
+/// drive → wheels, with the accessories on the engine shaft. Backward
+/// facing: each step starts from the road load the trace demands and works
+/// back to the fuel the engine burns.
+///
+/// Two rule sets fill in what the thesis left to its program:
+/// - `thesis_conventional_rules` reproduces the printed program (thesis §5.1,
+///   thesis-model.md §4.1/§4.3/§5.1), defects included, so that its numbers
+///   can be compared with the thesis's;
+/// - `physical_conventional_rules` (the hevsim default) books every loss
+///   where it happens: transmission loss = input − output power, no lag,
+///   idle and overrun fuel from the engine's own map with fuel cut-off and
+///   engine braking, clutch slip at launch, the full-load torque limit,
+///   the cycle's key-on signal and a cold start by engine running time.
+#include <boost/hana/define_struct.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+
+#include <hevsim/components/cold_start.hpp>
+#include <hevsim/components/gearbox.hpp>
+#include <hevsim/components/map_engine.hpp>
+#include <hevsim/control/shift.hpp>
+#include <hevsim/core/cycle.hpp>
+#include <hevsim/core/ledger.hpp>
+#include <hevsim/core/results.hpp>
+#include <hevsim/core/road_load.hpp>
+#include <hevsim/core/units.hpp>
+
+namespace hevsim {
+
+/// The operating point of one conventional step (recorded signals).
+struct conventional_point {
+  BOOST_HANA_DEFINE_STRUCT(conventional_point,
+    (double, accel_mps2),
+    (double, wheel_W),          ///< road load at the wheels
+    (double, gear),
+    (double, gearbox_in_rad_s), ///< gearbox input-shaft speed
+    (double, engine_rad_s),
+    (double, engine_Nm),
+    (double, engine_W),         ///< crankshaft power (negative when motored)
+    (double, fuel_W),
+    (double, engine_efficiency),
+    (double, brakes_W)
+  );
+};
+
+/// Everything one conventional step reports.
+struct conventional_output {
+  conventional_point point{};
+  energy_accounts flows{};  ///< W
+  step_events events{};
+  double crank_W = 0.0;
+};
+
+/// Persistent state of a conventional vehicle between steps.
+struct conventional_state {
+  std::size_t gear = 1;
+  double since_shift_s = 1e9;    ///< time since the last shift, s
+  int last_shift_direction = 0;  ///< +1 up, −1 down, 0 none yet
+  double engine_run_s = 0.0;     ///< engine running time since the start, s
+  double previous_loss_W = 0.0;  ///< thesis rules: last step's transmission loss
+};
+
+namespace detail {
+/// Books a gear change: shift count, reversals within `window_s`, dwell timer.
+inline void note_gear(conventional_state& s, std::size_t new_gear, double dt, step_events& ev,
+                      double window_s = 3.0) noexcept {
+  if (new_gear != s.gear) {
+    const int dir = new_gear > s.gear ? 1 : -1;
+    ev.shifted = true;
+    ev.shift_reversal = s.last_shift_direction == -dir && s.since_shift_s <= window_s;
+    s.last_shift_direction = dir;
+    s.since_shift_s = 0.0;
+    s.gear = new_gear;
+  }
+  s.since_shift_s += dt;
+}
+}  // namespace detail
+
+/// The thesis's conventional module, step by step as printed (§5.1).
+/// Emulates thesis-model.md §9 items 1, 5, 7, 10 (1609 m mile), 11, 12, 13:
+/// nearest-cell look-up with its index defect and fallbacks, transmission
+/// loss as a fraction of output power with the engine torque lagging one
+/// step, accessories added before the gearbox, a 3000 W fuel floor, the hot
+/// soak and cold start by hard-coded step index (the cold start and zero
+/// soak fuel on the cold-start trace, the FTP, only).
+struct thesis_conventional_rules {
+  static constexpr const char* name = "thesis";
+  static constexpr reporting_units conventions{units::mile_thesis, units::gasoline_gallon_thesis_J};
+
+  double idle_rpm = 800.0;
+  double no_load_fuel_W = 3000.0;     ///< PNL floor
+  std::size_t soak_first = 1357;      ///< 1-based step index where accessories go off
+  std::size_t soak_last = 1990;
+  double cold_start_steps = 240.0;    ///< cold-start factor (2 − i/240) for i < 240
+
+  template <class PT>
+  conventional_output step(const PT& pt, conventional_state& s, const drive_cycle& c, std::size_t k) const noexcept {
+    conventional_output out;
+    const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
+    out.point.accel_mps2 = d.accel_mps2;
+    out.point.wheel_W = d.wheel_W();
+    out.point.gear = static_cast<double>(s.gear);
+    if (k == 0) return out;  // the printed loop starts at its second sample
+    const std::size_t i = k + 1;  // the thesis's 1-based step index
+    const bool in_soak = i >= soak_first && i <= soak_last;
+    const double acc = in_soak ? 0.0 : pt.accessory_W();
+
+    // 1. Accessories ride on the wheel demand; brakes take what is negative.
+    double p_t = d.wheel_W() + acc;
+    const double brakes = p_t < 0.0 ? -p_t : 0.0;
+    p_t = std::max(p_t, 0.0);
+
+    // 2. Gear and transmission loss as a fraction of the output power.
+    const auto& gb = pt.gearbox();
+    double w_in = 0.0, eta_gear = 1.0, eta_fd = 0.95;
+    std::size_t gear = 1;
+    if (d.wheel_speed < 0.01) {
+      gear = 1;  // at rest: first gear, no input speed, 0.95, no loss
+    } else {
+      gear = pt.shift().select(gb, pt.engine(), shift_query{s.gear, d.wheel_speed, p_t, 0.0, s.since_shift_s, k});
+      w_in = gb.input_speed(gear, d.wheel_speed);
+      eta_gear = gb.gear_efficiency(gear, w_in);
+      eta_fd = gb.final_drive_efficiency;
+    }
+    detail::note_gear(s, gear, c.dt_s, out.events);
+    const double loss = d.wheel_speed < 0.01 ? 0.0 : p_t * (1.0 - eta_gear * eta_fd);
+
+    // 3.–5. Idle floor, torque with last step's loss, nearest-cell efficiency.
+    const double w_e = std::max(w_in, units::from_rpm(idle_rpm));
+    const double torque = (p_t + s.previous_loss_W) / w_e;
+    thesis_lookup_result look = pt.engine().thesis_efficiency(w_e, torque);
+    if (look.efficiency == 0.0) {
+      look.efficiency = 0.28;
+      out.events.thesis_fallback = true;
+    }
+    out.events.thesis_fallback = out.events.thesis_fallback || look.flag != thesis_lookup_flag::none;
+    const auto& map = pt.engine().data();
+    out.events.engine_map_clamped = torque > map.torque_Nm[map.torque_Nm.size() - 1] ||
+                                    w_e > map.speed_rad_s[map.speed_rad_s.size() - 1] || w_e < map.speed_rad_s[0];
+    const double p_e = p_t + loss;
+    double p_f = p_e / look.efficiency;
+
+    // 6. No-load floor; zero fuel in the hard-coded soak of the cold-start trace.
+    if (p_f < no_load_fuel_W) p_f = (c.cold_start && i > soak_first && i < soak_last) ? 0.0 : no_load_fuel_W;
+    // 7. Cold start by step index.
+    if (c.cold_start && static_cast<double>(i) < cold_start_steps) p_f *= 2.0 - static_cast<double>(i) / cold_start_steps;
+    s.previous_loss_W = loss;
+
+    out.events.fuel_free_output = p_f == 0.0 && p_e > 0.0;
+    out.events.engine_on = p_f > 0.0;
+    out.crank_W = p_e;
+    out.point.gear = static_cast<double>(gear);
+    out.point.gearbox_in_rad_s = w_in;
+    out.point.engine_rad_s = w_e;
+    out.point.engine_Nm = torque;
+    out.point.engine_W = p_e;
+    out.point.fuel_W = p_f;
+    out.point.engine_efficiency = look.efficiency;
+    out.point.brakes_W = brakes;
+
+    auto& f = out.flows;
+    f.sources.fuel = p_f;
+    f.sinks.aero = d.aero_W;
+    f.sinks.rolling = d.rolling_W;
+    f.sinks.brakes = brakes;
+    f.sinks.engine_loss = p_f - p_e;
+    f.sinks.final_drive = p_t * (1.0 - eta_fd) * (d.wheel_speed < 0.01 ? 0.0 : 1.0);
+    f.sinks.gearbox = loss - f.sinks.final_drive;
+    f.sinks.accessories = acc;
+    f.stored.kinetic = d.inertia_W;
+    f.stored.potential = d.grade_W;
+    return out;
+  }
+};
+
+/// The hevsim default: physical bookkeeping, no ad-hoc factors.
+struct physical_conventional_rules {
+  static constexpr const char* name = "default";
+  static constexpr reporting_units conventions{units::mile, units::gasoline_gallon_epa_J};
+
+  double stopped_wheel_speed = 1e-3;  ///< below this wheel speed (rad/s) the car is at rest
+
+  template <class PT>
+  conventional_output step(const PT& pt, conventional_state& s, const drive_cycle& c, std::size_t k) const noexcept {
+    conventional_output out;
+    const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
+    const auto& eng = pt.engine();
+    const auto& gb = pt.gearbox();
+    const bool key = c.key_is_on(k);
+    const double acc = key ? pt.accessory_W() : 0.0;
+    const double p_w = d.wheel_W();
+    const double w_idle = eng.idle_speed();
+
+    double brakes = 0.0, unserved = 0.0, clutch = 0.0, loss_gb = 0.0, loss_fd = 0.0;
+    double w_in = 0.0, w_e = 0.0, shaft_W = 0.0;  // shaft_W: what the crankshaft must deliver
+    std::size_t gear = 1;
+    bool moving = d.wheel_speed >= stopped_wheel_speed;
+
+    if (moving) {
+      gear = pt.shift().select(gb, eng, shift_query{s.gear, d.wheel_speed, p_w, acc, s.since_shift_s, k});
+      w_in = gb.input_speed(gear, d.wheel_speed);
+    }
+    detail::note_gear(s, gear, c.dt_s, out.events);
+    const double eta_g = moving ? gb.gear_efficiency(gear, w_in) : 1.0;
+    const double eta_fd = gb.final_drive_efficiency;
+    const bool engaged = moving && w_in >= w_idle;  // below idle the clutch slips (drive) or opens (coast)
+
+    // Wheel power back to the gearbox input, losses booked where they occur.
+    auto through_driveline = [&](double wheel_W) {
+      if (wheel_W >= 0.0) {
+        const double fd_in = wheel_W / eta_fd;
+        const double gb_in = fd_in / eta_g;
+        loss_fd = fd_in - wheel_W;
+        loss_gb = gb_in - fd_in;
+        return gb_in;
+      }
+      const double fd_in = wheel_W * eta_fd;  // negative: the wheels drive the gearbox
+      const double gb_in = fd_in * eta_g;
+      loss_fd = fd_in - wheel_W;
+      loss_gb = gb_in - fd_in;
+      return gb_in;
+    };
+
+    if (!key) {
+      // Engine off: nothing can drive; whatever must be absorbed is braked.
+      if (p_w > 0.0) unserved = p_w;
+      else brakes = -p_w;
+      w_e = 0.0;
+    } else if (!moving || (p_w < 0.0 && !engaged)) {
+      brakes = std::max(0.0, -p_w);  // at rest or coasting with the clutch open
+      w_e = w_idle;
+      shaft_W = acc;
+    } else if (p_w >= 0.0) {
+      const double gb_in = through_driveline(p_w);
+      if (engaged) {
+        w_e = w_in;
+        shaft_W = gb_in + acc;
+      } else {  // launch: the clutch slips with the engine at idle speed
+        const double t_clutch = gb_in / w_in;
+        w_e = w_idle;
+        clutch = t_clutch * (w_idle - w_in);
+        shaft_W = t_clutch * w_idle + acc;
+      }
+    } else {
+      // Overrun in gear: the engine (closed throttle) and the accessories
+      // absorb what they can; the brakes take the rest at the wheels.
+      w_e = w_in;
+      const double absorb_max = -eng.closed_throttle_torque(w_e) * w_e + acc;
+      double gb_in = through_driveline(p_w);
+      if (-gb_in > absorb_max) {
+        const double wheel_limit = -absorb_max / (eta_fd * eta_g);
+        brakes = wheel_limit - p_w;
+        gb_in = through_driveline(wheel_limit);
+      }
+      shaft_W = gb_in + acc;
+    }
+
+    double torque = w_e > 0.0 ? shaft_W / w_e : 0.0;
+    if (w_e > 0.0) {
+      const double t_max = eng.max_torque(w_e);
+      if (torque > t_max) {  // full load: deliver what the engine can, count the rest
+        out.events.engine_torque_limited = true;
+        out.events.engine_torque_excess_Nm = torque - t_max;
+        unserved += (torque - t_max) * w_e;
+        torque = t_max;
+      }
+    }
+    const double crank = torque * w_e;
+    double p_f = 0.0;
+    if (w_e > 0.0) {
+      const engine_fuel ef = eng.fuel(w_e, torque);
+      p_f = torque <= eng.closed_throttle_torque(w_e) ? 0.0 : ef.fuel_W;
+      out.events.engine_map_extrapolated = ef.extrapolated && torque > 0.0;
+      out.events.engine_map_clamped = ef.outside_map;
+      if (c.cold_start) p_f *= pt.cold_start().factor(s.engine_run_s);
+      s.engine_run_s += c.dt_s;
+      out.events.engine_on = true;
+    }
+    out.events.unserved_W = unserved;
+    out.crank_W = crank;
+
+    auto& p = out.point;
+    p.accel_mps2 = d.accel_mps2;
+    p.wheel_W = p_w;
+    p.gear = static_cast<double>(gear);
+    p.gearbox_in_rad_s = w_in;
+    p.engine_rad_s = w_e;
+    p.engine_Nm = torque;
+    p.engine_W = crank;
+    p.fuel_W = p_f;
+    p.engine_efficiency = p_f > 0.0 ? crank / p_f : 0.0;
+    p.brakes_W = brakes;
+
+    auto& f = out.flows;
+    f.sources.fuel = p_f;
+    f.sources.unserved = unserved;
+    f.sinks.aero = d.aero_W;
+    f.sinks.rolling = d.rolling_W;
+    f.sinks.brakes = brakes;
+    f.sinks.engine_loss = p_f - crank;
+    f.sinks.clutch = clutch;
+    f.sinks.gearbox = loss_gb;
+    f.sinks.final_drive = loss_fd;
+    f.sinks.accessories = acc;
+    f.stored.kinetic = d.inertia_W;
+    f.stored.potential = d.grade_W;
+    return out;
+  }
+};
+
+/// A conventional vehicle as a type: engine model, gearbox, shift schedule,
+/// rule set, cold-start model and acceleration scheme are all policies.
+template <class Engine, Gearbox G, class Shift, class Rules, ColdStartModel ColdStart = linear_cold_start,
+          AccelerationScheme Accel = five_point_acceleration>
+class conventional {
+ public:
+  using engine_type = Engine;
+  using gearbox_type = G;
+  using state_type = conventional_state;
+  using output_type = conventional_output;
+  using acceleration = Accel;
+
+  struct params {
+    std::string vehicle_id;          ///< e.g. "vw_passat_1996"
+    vehicle_body body;
+    double accessory_W = 500.0;      ///< constant accessory load on the engine shaft, W; >= 0
+    Shift shift{};
+    Rules rules{};
+    ColdStart cold_start{};
+  };
+
+  /// @throws data_error if the body, gearbox or accessory load is out of range.
+  conventional(params p, Engine engine, G gearbox)
+      : p_(std::move(p)), engine_(std::move(engine)), gearbox_(gearbox) {
+    p_.body.validate();
+    gearbox_.validate(units::to_rpm(engine_.max_speed()));
+    if (!(p_.accessory_W >= 0.0) || !std::isfinite(p_.accessory_W))
+      throw data_error(detail::concat("conventional '", p_.vehicle_id, "': accessory_W must be >= 0, is ",
+                                      p_.accessory_W));
+  }
+
+  [[nodiscard]] state_type initial_state(const drive_cycle&) const noexcept { return {}; }
+
+  [[nodiscard]] output_type step(state_type& s, const drive_cycle& c, std::size_t k) const noexcept {
+    return p_.rules.step(*this, s, c, k);
+  }
+
+  [[nodiscard]] reporting_units conventions() const noexcept { return Rules::conventions; }
+  [[nodiscard]] const std::string& vehicle_id() const noexcept { return p_.vehicle_id; }
+  [[nodiscard]] std::string variant_name() const { return Rules::name; }
+  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine_.fuel_J_per_L(); }
+
+  [[nodiscard]] const vehicle_body& body() const noexcept { return p_.body; }
+  [[nodiscard]] const Engine& engine() const noexcept { return engine_; }
+  [[nodiscard]] const G& gearbox() const noexcept { return gearbox_; }
+  [[nodiscard]] const Shift& shift() const noexcept { return p_.shift; }
+  [[nodiscard]] const ColdStart& cold_start() const noexcept { return p_.cold_start; }
+  [[nodiscard]] double accessory_W() const noexcept { return p_.accessory_W; }
+  [[nodiscard]] const params& parameters() const noexcept { return p_; }
+
+ private:
+  params p_;
+  Engine engine_;
+  G gearbox_;
+};
+
+}  // namespace hevsim

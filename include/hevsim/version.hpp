@@ -1,0 +1,13 @@
+#pragma once
+
+// Placeholder created by the build setup; to be replaced by the library author.
+
+namespace hevsim {
+
+inline constexpr int version_major = 0;
+inline constexpr int version_minor = 1;
+inline constexpr int version_patch = 0;
+
+inline const char* version_string() noexcept { return "0.1.0"; }
+
+}  // namespace hevsim

@@ -30,7 +30,7 @@ struct error_stats {
 };
 
 void summary(std::ostream& os, const std::vector<report::vehicle_report>& all) {
-  error_stats thesis_vs_actual, hv_thesis_vs_actual, hv_default_vs_actual, hv_thesis_vs_thesis;
+  error_stats thesis_vs_actual, hv_thesis_vs_actual, hv_default_vs_actual, hv_thesis_vs_thesis, hv_default_vs_unadj;
   for (const auto& v : all)
     for (const auto& row : v.rows) {
       const auto t = report::mpge_of(v.find(row.cycle, "thesis"));
@@ -39,6 +39,10 @@ void summary(std::ostream& os, const std::vector<report::vehicle_report>& all) {
       hv_thesis_vs_actual.add(report::pct(t, row.actual));
       hv_default_vs_actual.add(report::pct(d, row.actual));
       hv_thesis_vs_thesis.add(report::pct(t, row.thesis));
+      // Hypothesis only: the actual values as 1985-2007 label values, undone
+      // with the EPA's 0.90 (city) and 0.78 (highway) factors.
+      const double label = row.cycle == "ftp75" ? 0.90 : row.cycle == "hwfet" ? 0.78 : 0.0;
+      if (row.actual && label > 0.0) hv_default_vs_unadj.add(report::pct(d, *row.actual / label));
     }
   os << "## Summary\n\n"
      << "Absolute fuel-economy errors over every table row that has a published value.\n\n"
@@ -47,7 +51,14 @@ void summary(std::ostream& os, const std::vector<report::vehicle_report>& all) {
      << "| hevsim thesis variant vs actual | " << hv_thesis_vs_actual.n << " | " << hv_thesis_vs_actual.text() << " |\n"
      << "| hevsim default vs actual | " << hv_default_vs_actual.n << " | " << hv_default_vs_actual.text() << " |\n"
      << "| hevsim thesis variant vs thesis simulation | " << hv_thesis_vs_thesis.n << " | "
-     << hv_thesis_vs_thesis.text() << " |\n\n";
+     << hv_thesis_vs_thesis.text() << " |\n"
+     << "| hevsim default vs actual ÷ label factor (0.90 city, 0.78 highway), *if* the actual values are "
+        "1985–2007 label values | "
+     << hv_default_vs_unadj.n << " | " << hv_default_vs_unadj.text() << " |\n\n"
+     << "The thesis variant reproduces the printed look-up, whose defects (a speed band that reads the last "
+        "map column, a torque band that returns a flat 0.35) fire where the map's axis values put them; on the "
+        "public maps they fire in other places than on the thesis's unpublished maps, so that variant differs "
+        "from the thesis's numbers for that reason (its fallback seconds are counted in every table below).\n\n";
 }
 
 const char* preamble = R"(# hevsim validation report
@@ -115,7 +126,7 @@ int main(int argc, char** argv) {
     nlohmann::json records = nlohmann::json::array();
     for (const auto& v : all) {
       ok = report::check(v, std::cerr) && ok;
-      for (const auto& r : v.runs) records.push_back(report::to_json(r));
+      report::append_json(records, v);
     }
     if (!check_only) {
       std::ofstream(out_dir + "/validation.md") << md.str();

@@ -61,6 +61,7 @@ struct vehicle_report {
   std::string quantity = "mpge";  ///< what the table compares
   std::vector<published> rows;
   std::vector<hevsim::run_result> runs;
+  std::vector<hevsim::summary_recorder> ranges;  ///< operating ranges, one per run
 
   [[nodiscard]] const hevsim::run_result* find(const std::string& cycle, const std::string& variant) const {
     for (const auto& r : runs)
@@ -126,8 +127,28 @@ inline void print_limits(std::ostream& os, const vehicle_report& v) {
   os << "\n";
 }
 
+/// Where --trace writes per-step CSV files (empty: no traces).
+inline std::string& trace_dir() {
+  static std::string dir;
+  return dir;
+}
+
+/// Runs `pt` on `c` and files the result with its operating ranges (and,
+/// with --trace, the full per-step trace as CSV).
+template <class PT>
+void run_into(vehicle_report& out, const PT& pt, const hevsim::drive_cycle& c) {
+  if (!trace_dir().empty()) {
+    hevsim::trace_recorder trace;
+    const auto r = hevsim::simulate(pt, c, trace);
+    trace.write_csv(trace_dir() + "/" + r.vehicle + "_" + r.cycle + "_" + r.variant + ".csv");
+  }
+  hevsim::summary_recorder summary;
+  out.runs.push_back(hevsim::simulate(pt, c, summary));
+  out.ranges.push_back(std::move(summary));
+}
+
 /// One machine-readable record per run.
-inline nlohmann::json to_json(const hevsim::run_result& r) {
+inline nlohmann::json to_json(const hevsim::run_result& r, const hevsim::summary_recorder* ranges = nullptr) {
   nlohmann::json j;
   j["vehicle"] = r.vehicle;
   j["cycle"] = r.cycle;
@@ -150,6 +171,8 @@ inline nlohmann::json to_json(const hevsim::run_result& r) {
   hevsim::detail::for_each_member(r.counters, [&](const char* n, const hevsim::limit_counter& c) {
     j["limits"][n] = {{"steps", c.steps}, {"seconds", c.seconds}, {"worst", c.worst}, {"energy_J", c.energy_J}};
   });
+  if (ranges)
+    for (const auto& rg : ranges->ranges) j["operating_range"][rg.name] = {rg.min, rg.max};
   return j;
 }
 
@@ -168,16 +191,24 @@ inline bool check(const vehicle_report& v, std::ostream& err) {
   return ok;
 }
 
+/// All records of a report, in run order.
+inline void append_json(nlohmann::json& records, const vehicle_report& v) {
+  for (std::size_t i = 0; i < v.runs.size(); ++i)
+    records.push_back(to_json(v.runs[i], i < v.ranges.size() ? &v.ranges[i] : nullptr));
+}
+
 /// The command line every example shares: `--check` (verify, print
-/// little), `--json FILE` (write the run records).
+/// little), `--json FILE` (write the run records), `--trace DIR` (write
+/// every run's per-step trace as CSV).
 inline int example_main(int argc, char** argv, const std::function<std::vector<vehicle_report>()>& run) {
   bool check_only = false;
   std::string json_path;
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--check") == 0) check_only = true;
     else if (std::strcmp(argv[a], "--json") == 0 && a + 1 < argc) json_path = argv[++a];
+    else if (std::strcmp(argv[a], "--trace") == 0 && a + 1 < argc) trace_dir() = argv[++a];
     else {
-      std::cerr << "usage: " << argv[0] << " [--check] [--json FILE]\n";
+      std::cerr << "usage: " << argv[0] << " [--check] [--json FILE] [--trace DIR]\n";
       return 2;
     }
   }
@@ -189,7 +220,7 @@ inline int example_main(int argc, char** argv, const std::function<std::vector<v
       print_table(std::cout, v);
       if (!check_only) print_limits(std::cout, v);
       ok = check(v, std::cerr) && ok;
-      for (const auto& r : v.runs) records.push_back(to_json(r));
+      append_json(records, v);
     }
     if (!json_path.empty()) {
       std::ofstream f(json_path);

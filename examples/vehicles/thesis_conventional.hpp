@@ -99,12 +99,12 @@ inline std::vector<drive_cycle> thesis_cycles() {
 
 template <class PT>
 void run_all(const PT& pt, const std::vector<drive_cycle>& cycles, report::vehicle_report& out) {
-  for (const auto& c : cycles) out.runs.push_back(simulate(pt, c));
+  for (const auto& c : cycles) report::run_into(out, pt, c);
 }
 
 /// Builds both variants of one vehicle and runs them on the thesis cycles.
 inline report::vehicle_report run_conventional(const conventional_spec& spec, const std::vector<drive_cycle>& cycles) {
-  report::vehicle_report out{spec.id, spec.title, "mpge", spec.published, {}};
+  report::vehicle_report out{spec.id, spec.title, "mpge", spec.published, {}, {}};
   const engine_map_data raw = io::load_engine_map(report::data(std::string("maps/") + spec.engine_map));
   const engine_map_data data = scale_displacement(raw, spec.displacement_L);
   const double idle = 800.0 * units::rpm;  // thesis idle speed; the source maps give none

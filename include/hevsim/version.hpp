@@ -1,6 +1,6 @@
 #pragma once
-
-// Placeholder created by the build setup; to be replaced by the library author.
+/// @file
+/// The library's version (kept equal to the CMake project version).
 
 namespace hevsim {
 
@@ -8,6 +8,7 @@ inline constexpr int version_major = 0;
 inline constexpr int version_minor = 1;
 inline constexpr int version_patch = 0;
 
+/// "major.minor.patch".
 inline const char* version_string() noexcept { return "0.1.0"; }
 
 }  // namespace hevsim

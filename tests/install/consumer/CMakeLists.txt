@@ -11,3 +11,4 @@ endif()
 
 add_executable(hevsim_consumer main.cpp)
 target_link_libraries(hevsim_consumer PRIVATE hevsim::hevsim)
+target_compile_definitions(hevsim_consumer PRIVATE HEVSIM_CONSUMER_DATA="${hevsim_DATA_DIR}")

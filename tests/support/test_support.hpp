@@ -1,0 +1,42 @@
+#pragma once
+// Small helpers shared by the unit tests: capturing a data_error's message
+// and per-test temporary directories for loader tests.
+#include <hevsim/core/error.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace hevsim_test {
+
+/// True if `text` contains `part`.
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+/// Runs `f` and returns the message of the hevsim::data_error it throws, or
+/// an empty string if it throws nothing (other exceptions propagate).
+template <class F>
+std::string data_error_message(F&& f) {
+  try {
+    f();
+  } catch (const hevsim::data_error& e) {
+    return e.what();
+  }
+  return {};
+}
+
+/// A fresh, empty directory temp_directory_path()/hevsim_tests/<name>.
+inline std::filesystem::path test_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "hevsim_tests" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// Writes `text` to `path` and returns the path as a string.
+inline std::string write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  return path.string();
+}
+
+}  // namespace hevsim_test

@@ -5,6 +5,7 @@
 //   validation_report --out DIR   print the report, write DIR/validation.md and DIR/results.json
 //   validation_report --check     run everything, check every balance, write nothing
 #include "vehicles/thesis_conventional.hpp"
+#include "vehicles/wvu_futurecar_1997.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -33,8 +34,10 @@ void summary(std::ostream& os, const std::vector<report::vehicle_report>& all) {
   error_stats thesis_vs_actual, hv_thesis_vs_actual, hv_default_vs_actual, hv_thesis_vs_thesis, hv_default_vs_unadj;
   for (const auto& v : all)
     for (const auto& row : v.rows) {
-      const auto t = report::mpge_of(v.find(row.cycle, "thesis"));
-      const auto d = report::mpge_of(v.find(row.cycle, "default"));
+      if (v.quantity != "mpge") continue;
+      const bool hybrid = v.derived.count({row.cycle, "default corrected"}) > 0;
+      const auto t = v.value(row.cycle, hybrid ? "thesis corrected" : "thesis");
+      const auto d = v.value(row.cycle, hybrid ? "default corrected" : "default");
       thesis_vs_actual.add(report::pct(row.thesis, row.actual));
       hv_thesis_vs_actual.add(report::pct(t, row.actual));
       hv_default_vs_actual.add(report::pct(d, row.actual));
@@ -42,17 +45,17 @@ void summary(std::ostream& os, const std::vector<report::vehicle_report>& all) {
       // Hypothesis only: the actual values as 1985-2007 label values, undone
       // with the EPA's 0.90 (city) and 0.78 (highway) factors.
       const double label = row.cycle == "ftp75" ? 0.90 : row.cycle == "hwfet" ? 0.78 : 0.0;
-      if (row.actual && label > 0.0) hv_default_vs_unadj.add(report::pct(d, *row.actual / label));
+      if (row.actual && label > 0.0 && !hybrid) hv_default_vs_unadj.add(report::pct(d, *row.actual / label));
     }
   os << "## Summary\n\n"
-     << "Absolute fuel-economy errors over every table row that has a published value.\n\n"
+     << "Absolute fuel-economy errors over every table row that has a published value (hybrids: SoC-corrected).\n\n"
      << "| comparison | rows | mean abs error | worst abs error |\n|---|---|---|---|\n"
      << "| thesis simulation vs actual | " << thesis_vs_actual.n << " | " << thesis_vs_actual.text() << " |\n"
      << "| hevsim thesis variant vs actual | " << hv_thesis_vs_actual.n << " | " << hv_thesis_vs_actual.text() << " |\n"
      << "| hevsim default vs actual | " << hv_default_vs_actual.n << " | " << hv_default_vs_actual.text() << " |\n"
      << "| hevsim thesis variant vs thesis simulation | " << hv_thesis_vs_thesis.n << " | "
      << hv_thesis_vs_thesis.text() << " |\n"
-     << "| hevsim default vs actual ÷ label factor (0.90 city, 0.78 highway), *if* the actual values are "
+     << "| hevsim default vs actual ÷ label factor (0.90 city, 0.78 highway), conventional cars, *if* their actual values are "
         "1985–2007 label values | "
      << hv_default_vs_unadj.n << " | " << hv_default_vs_unadj.text() << " |\n\n"
      << "The thesis variant reproduces the printed look-up, whose defects (a speed band that reads the last "
@@ -89,6 +92,18 @@ mpg at a steady 45 mph (thesis: 85.5), and the corrected look-up 62.3.
 
 )";
 
+const char* futurecar_note = R"(SoC correction: "corrected" columns interpolate the fuel consumption of two
+real runs, started at 80 % and at 58 % SoC, linearly to ΔSoC = 0 (SAE J1711's
+two-point method); "zero-ΔSoC" iterates the initial SoC until the net energy
+change ratio |ΔE_battery / E_fuel| is below 0.5 % (see `docs/results.json`
+for the iterations and the final ratio of each). A run in which the engine
+never starts (the default car at 45 mph from 80 % SoC) has no fuel economy to
+show uncorrected. The "Hawker" variant replaces the linear-OCV pack with 27
+measured Hawker Genesis 12 Ah modules, whose voltage floor limits the pack to
+about 29 kW: those steps are counted (pack-limited, trace missed).
+
+)";
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,12 +126,19 @@ int main(int argc, char** argv) {
     const auto cycles = vehicles::thesis_cycles();
     for (const auto& spec : vehicles::thesis_conventional_vehicles()) all.push_back(vehicles::run_conventional(spec, cycles));
 
+    const std::size_t n_conventional = all.size();
+    all.push_back(vehicles::run_futurecar_1997());
+    all.push_back(vehicles::run_futurecar_1997_ev());
+
     std::ostringstream md;
     md << preamble;
     summary(md, all);
-    md << "## Conventional vehicles (thesis §4.1)\n\n";
-    for (const auto& v : all) {
-      report::print_table(md, v);
+    for (std::size_t k = 0; k < all.size(); ++k) {
+      const auto& v = all[k];
+      if (k == 0) md << "## Conventional vehicles (thesis §4.1)\n\n";
+      if (k == n_conventional) md << "## Series hybrid (thesis §4.2)\n\n" << futurecar_note;
+      if (k < n_conventional) report::print_table(md, v);
+      else report::print_table(md, v, v.quantity == "Wh/mi" ? vehicles::ev_columns : vehicles::futurecar_columns);
       md << "Runs, limits and balance:\n\n";
       report::print_limits(md, v);
     }

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -62,12 +64,31 @@ struct vehicle_report {
   std::vector<published> rows;
   std::vector<hevsim::run_result> runs;
   std::vector<hevsim::summary_recorder> ranges;  ///< operating ranges, one per run
+  /// Values derived from several runs (SoC-corrected fuel economy): by
+  /// (cycle, variant), with their JSON records.
+  std::map<std::pair<std::string, std::string>, double> derived;
+  std::vector<nlohmann::json> derived_records;
 
   [[nodiscard]] const hevsim::run_result* find(const std::string& cycle, const std::string& variant) const {
     for (const auto& r : runs)
       if (r.cycle == cycle && r.variant == variant) return &r;
     return nullptr;
   }
+  /// The table value of (cycle, variant): a derived value, else the run's
+  /// mpge (or motor Wh/mi when quantity is "Wh/mi").
+  [[nodiscard]] std::optional<double> value(const std::string& cycle, const std::string& variant) const {
+    if (auto it = derived.find({cycle, variant}); it != derived.end()) return it->second;
+    const auto* r = find(cycle, variant);
+    if (!r) return std::nullopt;
+    return quantity == "Wh/mi" ? r->motor_Wh_per_mi() : r->mpge();
+  }
+};
+
+/// Which variants a table shows, and which two get error columns.
+struct table_columns {
+  std::vector<std::pair<std::string, std::string>> columns{{"hevsim thesis", "thesis"}, {"hevsim default", "default"}};
+  std::string vs_thesis = "thesis";    ///< compared with the thesis's simulation
+  std::string vs_actual = "default";   ///< compared with the actual value
 };
 
 inline std::string fmt(std::optional<double> v, int prec = 1) {
@@ -92,18 +113,23 @@ inline std::optional<double> mpge_of(const hevsim::run_result* r) {
   return r->mpge();
 }
 
-/// The thesis table in Markdown: thesis sim, actual, hevsim thesis, hevsim
-/// default, and the errors.
-inline void print_table(std::ostream& os, const vehicle_report& v) {
-  os << "### " << v.title << " (`" << v.id << "`)\n\n";
-  os << "| cycle | thesis sim | actual | hevsim thesis | hevsim default | thesis variant vs thesis sim | default vs actual | "
-        "default vs thesis sim |\n";
-  os << "|---|---|---|---|---|---|---|---|\n";
+/// The thesis table in Markdown: thesis sim, actual, the hevsim variants,
+/// and the errors.
+inline void print_table(std::ostream& os, const vehicle_report& v, const table_columns& cols = {},
+                        const std::string& heading = {}) {
+  os << "### " << (heading.empty() ? v.title + " (`" + v.id + "`)" : heading) << "\n\n";
+  const std::string unit = v.quantity;
+  os << "| cycle (" << unit << ") | thesis sim | actual |";
+  for (const auto& c : cols.columns) os << " " << c.first << " |";
+  os << " " << cols.vs_thesis << " vs thesis sim | " << cols.vs_actual << " vs actual | " << cols.vs_actual
+     << " vs thesis sim |\n|---|---|---|";
+  for (std::size_t k = 0; k < cols.columns.size() + 3; ++k) os << "---|";
+  os << "\n";
   for (const auto& row : v.rows) {
-    const auto t = mpge_of(v.find(row.cycle, "thesis"));
-    const auto d = mpge_of(v.find(row.cycle, "default"));
-    os << "| " << row.label << " | " << fmt(row.thesis) << " | " << fmt(row.actual) << " | " << fmt(t) << " | "
-       << fmt(d) << " | " << fmt_pct(pct(t, row.thesis)) << " | " << fmt_pct(pct(d, row.actual)) << " | "
+    os << "| " << row.label << " | " << fmt(row.thesis) << " | " << fmt(row.actual) << " |";
+    for (const auto& c : cols.columns) os << " " << fmt(v.value(row.cycle, c.second)) << " |";
+    const auto t = v.value(row.cycle, cols.vs_thesis), d = v.value(row.cycle, cols.vs_actual);
+    os << " " << fmt_pct(pct(t, row.thesis)) << " | " << fmt_pct(pct(d, row.actual)) << " | "
        << fmt_pct(pct(d, row.thesis)) << " |\n";
   }
   os << "\n";
@@ -111,9 +137,13 @@ inline void print_table(std::ostream& os, const vehicle_report& v) {
 
 /// Counters and balance of every run, for the reader who wants to see the limits.
 inline void print_limits(std::ostream& os, const vehicle_report& v) {
+  const bool electric = std::any_of(v.runs.begin(), v.runs.end(), [](const auto& r) { return r.initial_soc > 0.0; });
   os << "| cycle | variant | distance mi | fuel MJ | L/100 km | mean engine η | shifts | reversals ≤3 s | "
-        "trace missed s | WOT-limited s | map edge s | thesis fallback s | balance residual |\n";
-  os << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "trace missed s | WOT-limited s | map edge s | thesis fallback s |";
+  if (electric) os << " SoC start → end | motor Wh/mi | pack-limited s | motor-limited s | η clipped s |";
+  os << " balance residual |\n|";
+  for (int k = 0; k < (electric ? 18 : 13); ++k) os << "---|";
+  os << "\n";
   for (const auto& r : v.runs) {
     const auto& c = r.counters;
     char res[32];
@@ -122,7 +152,12 @@ inline void print_limits(std::ostream& os, const vehicle_report& v) {
        << " | " << fmt(r.l_per_100km(), 2) << " | " << fmt(r.mean_engine_efficiency(), 3) << " | " << c.shifts.steps
        << " | " << c.shift_reversals.steps << " | " << fmt(c.trace_missed.seconds, 0) << " | "
        << fmt(c.engine_torque_limit.seconds, 0) << " | " << fmt(c.engine_map_clamped.seconds, 0) << " | "
-       << fmt(c.thesis_fallback.seconds, 0) << " | " << res << " |\n";
+       << fmt(c.thesis_fallback.seconds, 0) << " |";
+    if (electric)
+      os << " " << fmt(r.initial_soc, 3) << " → " << fmt(r.final_soc, 3) << " | " << fmt(r.motor_Wh_per_mi(), 0)
+         << " | " << fmt(c.battery_power_limit.seconds, 0) << " | " << fmt(c.motor_torque_limit.seconds, 0) << " | "
+         << fmt(c.motor_efficiency_clipped.seconds, 0) << " |";
+    os << " " << res << " |\n";
   }
   os << "\n";
 }
@@ -136,14 +171,18 @@ inline std::string& trace_dir() {
 /// Runs `pt` on `c` and files the result with its operating ranges (and,
 /// with --trace, the full per-step trace as CSV).
 template <class PT>
-void run_into(vehicle_report& out, const PT& pt, const hevsim::drive_cycle& c) {
+void run_into(vehicle_report& out, const PT& pt, const hevsim::drive_cycle& c, const std::string& variant = {}) {
+  const std::string name = variant.empty() ? pt.variant_name() : variant;
   if (!trace_dir().empty()) {
     hevsim::trace_recorder trace;
     const auto r = hevsim::simulate(pt, c, trace);
-    trace.write_csv(trace_dir() + "/" + r.vehicle + "_" + r.cycle + "_" + r.variant + ".csv");
+    std::string file = r.vehicle + "_" + r.cycle + "_" + name + ".csv";
+    std::replace(file.begin(), file.end(), ' ', '_');
+    trace.write_csv(trace_dir() + "/" + file);
   }
   hevsim::summary_recorder summary;
   out.runs.push_back(hevsim::simulate(pt, c, summary));
+  out.runs.back().variant = name;
   out.ranges.push_back(std::move(summary));
 }
 
@@ -161,6 +200,13 @@ inline nlohmann::json to_json(const hevsim::run_result& r, const hevsim::summary
   j["l_per_100km"] = r.l_per_100km();
   j["mean_engine_efficiency"] = r.mean_engine_efficiency();
   j["balance_residual"] = r.balance_residual();
+  if (r.initial_soc > 0.0) {
+    j["initial_soc"] = r.initial_soc;
+    j["final_soc"] = r.final_soc;
+    j["motor_Wh_per_mi"] = r.motor_Wh_per_mi();
+    j["battery_Wh_per_mi"] = r.battery_Wh_per_mi();
+    j["net_energy_change_ratio"] = r.net_energy_change_ratio();
+  }
   j["mile_m"] = r.conventions.mile_m;
   j["gallon_J"] = r.conventions.gallon_J;
   nlohmann::json led;
@@ -180,8 +226,8 @@ inline nlohmann::json to_json(const hevsim::run_result& r, const hevsim::summary
 inline bool check(const vehicle_report& v, std::ostream& err) {
   bool ok = true;
   for (const auto& r : v.runs) {
-    const bool finite = std::isfinite(r.fuel_J) && std::isfinite(r.distance_m) && std::isfinite(r.mpge()) &&
-                        std::isfinite(r.ledger.residual());
+    const bool finite = std::isfinite(r.fuel_J) && std::isfinite(r.distance_m) &&
+                        (std::isfinite(r.mpge()) || r.fuel_J == 0.0) && std::isfinite(r.ledger.residual());
     if (!finite || !(r.balance_residual() < 1e-9) || !(r.distance_m > 0.0)) {
       err << v.id << " " << r.cycle << " " << r.variant << ": finite=" << finite
           << " balance residual=" << r.balance_residual() << "\n";
@@ -195,12 +241,15 @@ inline bool check(const vehicle_report& v, std::ostream& err) {
 inline void append_json(nlohmann::json& records, const vehicle_report& v) {
   for (std::size_t i = 0; i < v.runs.size(); ++i)
     records.push_back(to_json(v.runs[i], i < v.ranges.size() ? &v.ranges[i] : nullptr));
+  for (const auto& d : v.derived_records) records.push_back(d);
 }
 
 /// The command line every example shares: `--check` (verify, print
 /// little), `--json FILE` (write the run records), `--trace DIR` (write
 /// every run's per-step trace as CSV).
-inline int example_main(int argc, char** argv, const std::function<std::vector<vehicle_report>()>& run) {
+inline int example_main(int argc, char** argv, const std::function<std::vector<vehicle_report>()>& run,
+                        const std::function<void(std::ostream&, const vehicle_report&)>& table =
+                            [](std::ostream& os, const vehicle_report& v) { print_table(os, v); }) {
   bool check_only = false;
   std::string json_path;
   for (int a = 1; a < argc; ++a) {
@@ -217,7 +266,7 @@ inline int example_main(int argc, char** argv, const std::function<std::vector<v
     bool ok = true;
     nlohmann::json records = nlohmann::json::array();
     for (const auto& v : reports) {
-      print_table(std::cout, v);
+      table(std::cout, v);
       if (!check_only) print_limits(std::cout, v);
       ok = check(v, std::cerr) && ok;
       append_json(records, v);

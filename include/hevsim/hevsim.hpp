@@ -10,18 +10,25 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/simulate.hpp>
+#include <hevsim/core/soc_correction.hpp>
 #include <hevsim/core/table.hpp>
 #include <hevsim/core/units.hpp>
 
+#include <hevsim/components/battery.hpp>
 #include <hevsim/components/cold_start.hpp>
+#include <hevsim/components/electric_bus.hpp>
 #include <hevsim/components/engine_data.hpp>
 #include <hevsim/components/gearbox.hpp>
 #include <hevsim/components/map_engine.hpp>
+#include <hevsim/components/map_motor.hpp>
 #include <hevsim/components/thesis_lookup.hpp>
 
 #include <hevsim/control/shift.hpp>
+#include <hevsim/control/thermostat.hpp>
 
 #include <hevsim/powertrains/conventional.hpp>
+#include <hevsim/powertrains/electric.hpp>
+#include <hevsim/powertrains/series.hpp>
 
 #include <hevsim/io/csv.hpp>
 #include <hevsim/io/cycle_io.hpp>

@@ -1,13 +1,24 @@
 #pragma once
 // Small helpers shared by the unit tests: capturing a data_error's message
 // and per-test temporary directories for loader tests.
+#include <Eigen/Core>
+
 #include <hevsim/core/error.hpp>
 
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <string>
 
 namespace hevsim_test {
+
+/// An Eigen vector from a braced list: vec({1.0, 2.0}).
+inline Eigen::VectorXd vec(std::initializer_list<double> v) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+  Eigen::Index k = 0;
+  for (double x : v) out[k++] = x;
+  return out;
+}
 
 /// True if `text` contains `part`.
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }

@@ -2,12 +2,34 @@
 /// @file
 /// Shift schedules for stepped gearboxes: the thesis's rule set (§4.3) and
 /// a hysteresis schedule with a real dead band and a minimum dwell time.
+#include <cmath>
 #include <cstddef>
 
 #include <hevsim/components/gearbox.hpp>
+#include <hevsim/core/results.hpp>
 #include <hevsim/core/units.hpp>
 
 namespace hevsim {
+
+/// Gear and shift history, kept between steps by any stepped-gearbox powertrain.
+struct gear_state {
+  std::size_t gear = 1;
+  double since_shift_s = 1e9;    ///< time since the last shift, s
+  int last_shift_direction = 0;  ///< +1 up, −1 down, 0 none yet
+};
+
+/// Books a gear change: shift count, reversals within `window_s`, dwell timer.
+inline void note_gear(gear_state& s, std::size_t new_gear, double dt, step_events& ev, double window_s = 3.0) noexcept {
+  if (new_gear != s.gear) {
+    const int dir = new_gear > s.gear ? 1 : -1;
+    ev.shifted = true;
+    ev.shift_reversal = s.last_shift_direction == -dir && s.since_shift_s <= window_s;
+    s.last_shift_direction = dir;
+    s.since_shift_s = 0.0;
+    s.gear = new_gear;
+  }
+  s.since_shift_s += dt;
+}
 
 /// What a shift schedule sees at the start of a step.
 struct shift_query {
@@ -82,6 +104,49 @@ struct hysteresis_shift {
       if (units::to_rpm(w_up) >= up_rpm && torque_in(g + 1, w_up) <= k_up * engine.max_torque(w_up)) return g + 1;
     }
     return g;
+  }
+};
+
+/// For a gearbox behind an electric machine: the gear in which the machine
+/// draws the least electrical power for the demand, among the gears that
+/// keep it within its speed and torque limits; the current gear is kept for
+/// at least `dwell_s` while it stays feasible, and left only for a saving of
+/// more than `min_gain`. `Machine` provides run(speed, torque).electrical_W,
+/// max_torque, min_torque and max_speed (e.g. map_motor).
+struct least_power_gear {
+  double machine_ratio = 1.0;  ///< machine speed / gearbox input speed
+  double dwell_s = 5.0;
+  double min_gain = 0.03;
+
+  template <Gearbox G, class Machine>
+  [[nodiscard]] std::size_t select(const G& gb, const Machine& m, const shift_query& q) const noexcept {
+    struct option {
+      bool feasible;
+      double power_W;
+    };
+    auto evaluate = [&](std::size_t g) {
+      const double w_in = gb.input_speed(g, q.wheel_speed);
+      const double eta = gb.gear_efficiency(g, w_in) * gb.final_drive_efficiency;
+      const double p_in = q.output_power_W >= 0.0 ? q.output_power_W / eta : q.output_power_W * eta;
+      const double w = w_in * machine_ratio, t = p_in / w;
+      const bool ok = w <= m.max_speed() && t <= m.max_torque(w) && t >= m.min_torque(w);
+      const double tc = t > m.max_torque(w) ? m.max_torque(w) : (t < m.min_torque(w) ? m.min_torque(w) : t);
+      return option{ok, w <= m.max_speed() ? m.run(w, tc).electrical_W : 1e300};
+    };
+    std::size_t best = 0;
+    option best_opt{false, 1e300};
+    for (std::size_t g = 1; g <= G::gear_count; ++g) {
+      const option o = evaluate(g);
+      // A feasible gear beats any infeasible one; then the lower power wins.
+      if ((o.feasible && !best_opt.feasible) || (o.feasible == best_opt.feasible && o.power_W < best_opt.power_W)) {
+        best = g;
+        best_opt = o;
+      }
+    }
+    const option cur = evaluate(q.gear);
+    if (cur.feasible && (q.since_shift_s < dwell_s || !(best_opt.power_W < cur.power_W - min_gain * std::abs(cur.power_W))))
+      return q.gear;
+    return best;
   }
 };
 

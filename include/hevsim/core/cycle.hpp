@@ -80,7 +80,13 @@ inline drive_cycle steady_speed(double speed_mps, double duration_s, double dt_s
     throw data_error(detail::concat("steady_speed: duration ", duration_s, " s is not a multiple (>= 2) of dt ",
                                     dt_s, " s"));
   drive_cycle c;
-  c.name = name.empty() ? detail::concat("steady_", std::round(speed_mps / units::mph * 10.0) / 10.0, "mph") : std::move(name);
+  if (name.empty()) {
+    // "steady_45mph", or one decimal where the speed is not a whole mph.
+    const long tenths = std::lround(speed_mps / units::mph * 10.0);
+    name = tenths % 10 ? detail::concat("steady_", tenths / 10, ".", tenths % 10, "mph")
+                       : detail::concat("steady_", tenths / 10, "mph");
+  }
+  c.name = std::move(name);
   c.dt_s = dt_s;
   c.speed_mps.assign(static_cast<std::size_t>(std::round(steps)), speed_mps);
   c.validate();

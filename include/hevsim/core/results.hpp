@@ -44,6 +44,13 @@ struct step_events {
   bool engine_on = false;
   bool shifted = false;
   bool shift_reversal = false;  ///< a shift that undoes one made within the reversal window
+  bool motor_torque_limited = false;  ///< demand beyond the motor's torque envelope
+  double motor_torque_excess_Nm = 0.0;
+  bool motor_map_outside = false;     ///< motor look-up outside its map (or a thesis fallback)
+  bool motor_efficiency_clipped = false;  ///< thesis: motor efficiency clipped to [0.78, 0.95]
+  bool battery_power_limited = false; ///< pack asked for more than it can deliver or accept
+  double battery_shortfall_W = 0.0;
+  bool soc_limited = false;           ///< the step would have left the SoC window
 };
 
 /// Limit counters of a run, named so reports and JSON list them all.
@@ -57,7 +64,12 @@ struct run_counters {
     (limit_counter, fuel_free_output),
     (limit_counter, engine_on),
     (limit_counter, shifts),
-    (limit_counter, shift_reversals)
+    (limit_counter, shift_reversals),
+    (limit_counter, motor_torque_limit),    ///< excess in N·m
+    (limit_counter, motor_map_outside),
+    (limit_counter, motor_efficiency_clipped),
+    (limit_counter, battery_power_limit),   ///< shortfall in W
+    (limit_counter, soc_limit)
   );
 
   void record(const step_events& e, double dt_s) noexcept {
@@ -70,6 +82,11 @@ struct run_counters {
     if (e.engine_on) engine_on.hit(0.0, dt_s);
     if (e.shifted) shifts.hit(0.0, dt_s);
     if (e.shift_reversal) shift_reversals.hit(0.0, dt_s);
+    if (e.motor_torque_limited) motor_torque_limit.hit(e.motor_torque_excess_Nm, dt_s);
+    if (e.motor_map_outside) motor_map_outside.hit(0.0, dt_s);
+    if (e.motor_efficiency_clipped) motor_efficiency_clipped.hit(0.0, dt_s);
+    if (e.battery_power_limited) battery_power_limit.hit(e.battery_shortfall_W, dt_s, e.battery_shortfall_W * dt_s);
+    if (e.soc_limited) soc_limit.hit(0.0, dt_s);
   }
 };
 
@@ -91,6 +108,9 @@ struct run_result {
   double fuel_J = 0.0;                ///< fuel energy (LHV)
   double fuel_L = 0.0;                ///< fuel volume, L (actual fuel, not gasoline-equivalent)
   double engine_output_J = 0.0;       ///< crankshaft energy delivered (positive part)
+  double motor_electrical_J = 0.0;    ///< net electrical energy into the traction motor(s)
+  double initial_soc = 0.0;           ///< hybrids and EVs: SoC at the start
+  double final_soc = 0.0;             ///< hybrids and EVs: SoC at the end
   energy_ledger ledger{};
   run_counters counters{};
 
@@ -104,6 +124,15 @@ struct run_result {
     return distance_m > 0.0 ? fuel_L / (distance_m / 1e5) : std::numeric_limits<double>::quiet_NaN();
   }
   [[nodiscard]] double balance_residual() const noexcept { return ledger.relative_residual(); }
+  /// Net electrical energy at the traction motor per mile, Wh/mi (the thesis's EV figure).
+  [[nodiscard]] double motor_Wh_per_mi() const noexcept { return motor_electrical_J / 3600.0 / distance_mi(); }
+  /// Battery chemical energy drawn per mile, Wh/mi.
+  [[nodiscard]] double battery_Wh_per_mi() const noexcept { return -ledger.stored.battery / 3600.0 / distance_mi(); }
+  /// Net energy change ratio of SAE J1711: battery energy change / fuel energy.
+  [[nodiscard]] double net_energy_change_ratio() const noexcept {
+    return fuel_J > 0.0 ? ledger.stored.battery / fuel_J : 0.0;
+  }
+  [[nodiscard]] double delta_soc() const noexcept { return final_soc - initial_soc; }
   /// Mean engine efficiency: crankshaft energy out / fuel energy in.
   [[nodiscard]] double mean_engine_efficiency() const noexcept {
     return fuel_J > 0.0 ? engine_output_J / fuel_J : 0.0;

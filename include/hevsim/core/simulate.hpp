@@ -55,7 +55,12 @@ template <Powertrain P, class Recorder = no_recorder>
     r.counters.record(out.events, dt);
     r.engine_output_J += std::max(0.0, out.crank_W) * dt;
     r.distance_m += c.speed_mps[k] * dt;
+    if constexpr (requires { out.motor_electrical_W; }) r.motor_electrical_J += out.motor_electrical_W * dt;
     rec.record(c, k, out);
+  }
+  if constexpr (requires { pt.state_of_charge(s); }) {
+    r.initial_soc = pt.state_of_charge(pt.initial_state(c));
+    r.final_soc = pt.state_of_charge(s);
   }
   r.fuel_J = r.ledger.sources.fuel;
   r.fuel_L = r.fuel_J / pt.fuel_J_per_L();

@@ -19,6 +19,7 @@ struct csv_table {
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;
   std::vector<std::size_t> line_of_row;  ///< 1-based file line of each row
+  std::size_t header_line = 0;           ///< 1-based file line of the header
 
   /// Index of column `name`, or -1.
   [[nodiscard]] int column(const std::string& name) const noexcept {
@@ -78,6 +79,7 @@ inline std::vector<std::string> split(const std::string& line) {
             throw data_error(hevsim::detail::concat(path, ": line ", n, ": header column '", fields[j], "' repeated"));
       }
       t.header = std::move(fields);
+      t.header_line = n;
       continue;
     }
     if (fields.size() != t.header.size())

@@ -69,7 +69,8 @@ inline std::uint8_t key_value(const csv_table& t, std::size_t k, int col) {
   using hevsim::detail::concat;
   const csv_table t = read_csv(path);
   const int ct = t.column("time_s"), cv = t.column("speed_mps");
-  if (ct < 0 || cv < 0) throw data_error(concat(path, ": header must have columns time_s and speed_mps"));
+  if (ct < 0 || cv < 0)
+    throw data_error(concat(path, ": line ", t.header_line, ": header must have columns time_s and speed_mps"));
   drive_cycle c;
   c.name = opt.name.empty() ? detail::stem(path) : opt.name;
   c.cold_start = opt.cold_start;
@@ -88,7 +89,8 @@ inline std::uint8_t key_value(const csv_table& t, std::size_t k, int col) {
     if (!c.key_on.empty()) throw data_error(concat(path, ": has a key_on column and a key-on file was also given"));
     const csv_table kt = read_csv(*opt.key_on_file);
     const int kt_t = kt.column("time_s"), kt_k = kt.column("key_on");
-    if (kt_t < 0 || kt_k < 0) throw data_error(concat(*opt.key_on_file, ": header must have columns time_s and key_on"));
+    if (kt_t < 0 || kt_k < 0)
+      throw data_error(concat(*opt.key_on_file, ": line ", kt.header_line, ": header must have columns time_s and key_on"));
     if (kt.rows.size() != t.rows.size())
       throw data_error(concat(*opt.key_on_file, ": ", kt.rows.size(), " samples, cycle ", path, " has ", t.rows.size()));
     for (std::size_t k = 0; k < kt.rows.size(); ++k) {

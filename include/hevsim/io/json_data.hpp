@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Loading component data from the JSON files in data/ (see data/README.md
-/// for their layout): engine fuel maps for now.
+/// for their layout): engine fuel maps, motor/generator maps, battery modules.
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
@@ -9,7 +9,9 @@
 #include <fstream>
 #include <string>
 
+#include <hevsim/components/battery.hpp>
 #include <hevsim/components/engine_data.hpp>
+#include <hevsim/components/map_motor.hpp>
 #include <hevsim/core/error.hpp>
 
 namespace hevsim::io {
@@ -112,6 +114,65 @@ using hevsim::detail::concat;
   if (!(d.density_g_per_L > 0.0))
     throw data_error(concat(path, ": fuel_density_g_per_L must be > 0, is ", d.density_g_per_L));
   return d;
+}
+
+/// Loads a motor or generator map (kind "motor"): speed_rad_s, torque_Nm,
+/// efficiency[torque][speed], optional electrical_input_power_W,
+/// max_torque_speed_rad_s, max_torque_Nm, max_regen_torque_Nm,
+/// overtorque_factor (default 1).
+/// @throws data_error naming the file and field if one is missing, of the
+/// wrong type or shape.
+[[nodiscard]] inline motor_map_data load_motor_map(const std::string& path) {
+  using namespace detail;
+  const nlohmann::json j = read_json(path);
+  const auto& kind = field(j, path, "kind");
+  if (kind != "motor") throw data_error(concat(path, ": field 'kind' must be \"motor\", is ", kind.dump()));
+  motor_map_data d;
+  d.id = field(j, path, "id").get<std::string>();
+  d.speed_rad_s = vector(j, path, "speed_rad_s");
+  d.torque_Nm = vector(j, path, "torque_Nm");
+  d.efficiency = matrix(j, path, "efficiency", d.torque_Nm.size(), d.speed_rad_s.size());
+  if (j.contains("electrical_input_power_W"))
+    d.electrical_input_W = matrix(j, path, "electrical_input_power_W", d.torque_Nm.size(), d.speed_rad_s.size());
+  d.curve_speed_rad_s = vector(j, path, "max_torque_speed_rad_s");
+  d.max_torque_Nm = vector(j, path, "max_torque_Nm");
+  d.max_regen_torque_Nm = vector(j, path, "max_regen_torque_Nm");
+  if (d.max_torque_Nm.size() != d.curve_speed_rad_s.size() || d.max_regen_torque_Nm.size() != d.curve_speed_rad_s.size())
+    throw data_error(concat(path, ": max_torque_Nm and max_regen_torque_Nm must match max_torque_speed_rad_s (",
+                            d.curve_speed_rad_s.size(), " points)"));
+  if (j.contains("overtorque_factor")) d.overtorque_factor = number(j, path, "overtorque_factor");
+  return d;
+}
+
+/// Loads a battery module (kind "battery_module", ADVISOR Rint data):
+/// soc, temperature_C, ocv_V_per_module, r_discharge_ohm_per_module,
+/// r_charge_ohm_per_module (rows temperature, columns soc),
+/// capacity_Ah_by_temperature, coulombic_efficiency_by_temperature,
+/// module_min/max/nominal_voltage_V.
+/// @throws data_error naming the file and field if one is missing, of the
+/// wrong type or shape.
+[[nodiscard]] inline battery_module_data load_battery_module(const std::string& path) {
+  using namespace detail;
+  const nlohmann::json j = read_json(path);
+  const auto& kind = field(j, path, "kind");
+  if (kind != "battery_module")
+    throw data_error(concat(path, ": field 'kind' must be \"battery_module\", is ", kind.dump()));
+  battery_module_data m;
+  m.id = field(j, path, "id").get<std::string>();
+  m.soc = vector(j, path, "soc");
+  m.temperature_C = vector(j, path, "temperature_C");
+  const auto nt = m.temperature_C.size(), ns = m.soc.size();
+  m.ocv_V = matrix(j, path, "ocv_V_per_module", nt, ns);
+  m.r_discharge_ohm = matrix(j, path, "r_discharge_ohm_per_module", nt, ns);
+  m.r_charge_ohm = matrix(j, path, "r_charge_ohm_per_module", nt, ns);
+  m.capacity_Ah = vector(j, path, "capacity_Ah_by_temperature");
+  m.coulombic_efficiency = vector(j, path, "coulombic_efficiency_by_temperature");
+  if (m.capacity_Ah.size() != nt || m.coulombic_efficiency.size() != nt)
+    throw data_error(concat(path, ": capacity and coulombic efficiency need one value per temperature (", nt, ")"));
+  m.min_voltage_V = number(j, path, "module_min_voltage_V");
+  m.max_voltage_V = number(j, path, "module_max_voltage_V");
+  m.nominal_voltage_V = number(j, path, "module_nominal_voltage_V");
+  return m;
 }
 
 }  // namespace hevsim::io

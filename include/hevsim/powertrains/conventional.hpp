@@ -59,29 +59,10 @@ struct conventional_output {
 };
 
 /// Persistent state of a conventional vehicle between steps.
-struct conventional_state {
-  std::size_t gear = 1;
-  double since_shift_s = 1e9;    ///< time since the last shift, s
-  int last_shift_direction = 0;  ///< +1 up, −1 down, 0 none yet
+struct conventional_state : gear_state {
   double engine_run_s = 0.0;     ///< engine running time since the start, s
   double previous_loss_W = 0.0;  ///< thesis rules: last step's transmission loss
 };
-
-namespace detail {
-/// Books a gear change: shift count, reversals within `window_s`, dwell timer.
-inline void note_gear(conventional_state& s, std::size_t new_gear, double dt, step_events& ev,
-                      double window_s = 3.0) noexcept {
-  if (new_gear != s.gear) {
-    const int dir = new_gear > s.gear ? 1 : -1;
-    ev.shifted = true;
-    ev.shift_reversal = s.last_shift_direction == -dir && s.since_shift_s <= window_s;
-    s.last_shift_direction = dir;
-    s.since_shift_s = 0.0;
-    s.gear = new_gear;
-  }
-  s.since_shift_s += dt;
-}
-}  // namespace detail
 
 /// The thesis's conventional module, step by step as printed (§5.1).
 /// Emulates thesis-model.md §9 items 1, 5, 7, 10 (1609 m mile), 11, 12, 13:
@@ -129,7 +110,7 @@ struct thesis_conventional_rules {
       eta_gear = gb.gear_efficiency(gear, w_in);
       eta_fd = gb.final_drive_efficiency;
     }
-    detail::note_gear(s, gear, c.dt_s, out.events);
+    note_gear(s, gear, c.dt_s, out.events);
     const double loss = d.wheel_speed < 0.01 ? 0.0 : p_t * (1.0 - eta_gear * eta_fd);
 
     // 3.–5. Idle floor, torque with last step's loss, nearest-cell efficiency.
@@ -207,7 +188,7 @@ struct physical_conventional_rules {
       gear = pt.shift().select(gb, eng, shift_query{s.gear, d.wheel_speed, p_w, acc, s.since_shift_s, k});
       w_in = gb.input_speed(gear, d.wheel_speed);
     }
-    detail::note_gear(s, gear, c.dt_s, out.events);
+    note_gear(s, gear, c.dt_s, out.events);
     const double eta_g = moving ? gb.gear_efficiency(gear, w_in) : 1.0;
     const double eta_fd = gb.final_drive_efficiency;
     const bool engaged = moving && w_in >= w_idle;  // below idle the clutch slips (drive) or opens (coast)

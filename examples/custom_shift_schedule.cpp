@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     const by_speed b({"saturn_sl_1996_speed_schedule", spec.body, 500.0, {}, {}, {}}, engine, thesis_manual_gearbox());
 
     report::vehicle_report out{"saturn_sl_1996", "Saturn SL: hysteresis vs fixed-speed shift schedule", "mpge",
-                               {{"ftp75", "FUDS (FTP + soak)", 28.0, 31.4}, {"hwfet", "HWFET", 37.0, 37.9}}, {}, {}, {}, {}};
+                               {{"ftp75", "FUDS (FTP + soak)", 28.0, 31.4}, {"hwfet", "HWFET", 37.0, 37.9}}};
     for (const auto& c : {report::ftp_with_soak(), report::cycle("hwfet")}) {
       report::run_into(out, a, c);
       report::run_into(out, b, c, "speed schedule");

@@ -139,6 +139,7 @@ int main(int argc, char** argv) {
       if (k == n_conventional) md << "## Series hybrid (thesis §4.2)\n\n" << futurecar_note;
       if (k < n_conventional) report::print_table(md, v);
       else report::print_table(md, v, v.quantity == "Wh/mi" ? vehicles::ev_columns : vehicles::futurecar_columns);
+      if (!v.derived_records.empty()) vehicles::print_soc_corrections(md, v);
       md << "Runs, limits and balance:\n\n";
       report::print_limits(md, v);
     }

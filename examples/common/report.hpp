@@ -58,9 +58,13 @@ struct published {
 
 /// A vehicle's runs and its published numbers.
 struct vehicle_report {
+  vehicle_report(std::string id_, std::string title_, std::string quantity_, std::vector<published> rows_)
+      : id(std::move(id_)), title(std::move(title_)), quantity(std::move(quantity_)), rows(std::move(rows_)) {}
+
   std::string id;
   std::string title;
   std::string quantity = "mpge";  ///< what the table compares
+  bool wh_includes_battery_loss = false;  ///< Wh/mi as motor electrical + battery loss (thesis: parallel, power split)
   std::vector<published> rows;
   std::vector<hevsim::run_result> runs;
   std::vector<hevsim::summary_recorder> ranges;  ///< operating ranges, one per run
@@ -80,7 +84,9 @@ struct vehicle_report {
     if (auto it = derived.find({cycle, variant}); it != derived.end()) return it->second;
     const auto* r = find(cycle, variant);
     if (!r) return std::nullopt;
-    return quantity == "Wh/mi" ? r->motor_Wh_per_mi() : r->mpge();
+    if (quantity != "Wh/mi") return r->mpge();
+    return wh_includes_battery_loss ? (r->motor_electrical_J + r->ledger.sinks.battery_loss) / 3600.0 / r->distance_mi()
+                                    : r->motor_Wh_per_mi();
   }
 };
 
@@ -140,9 +146,9 @@ inline void print_limits(std::ostream& os, const vehicle_report& v) {
   const bool electric = std::any_of(v.runs.begin(), v.runs.end(), [](const auto& r) { return r.initial_soc > 0.0; });
   os << "| cycle | variant | distance mi | fuel MJ | L/100 km | mean engine η | shifts | reversals ≤3 s | "
         "trace missed s | WOT-limited s | map edge s | thesis fallback s |";
-  if (electric) os << " SoC start → end | motor Wh/mi | pack-limited s | motor-limited s | η clipped s |";
+  if (electric) os << " SoC start → end | motor Wh/mi | pack-limited s | motor-limited s | η clipped s | not delivered kWh |";
   os << " balance residual |\n|";
-  for (int k = 0; k < (electric ? 18 : 13); ++k) os << "---|";
+  for (int k = 0; k < (electric ? 19 : 13); ++k) os << "---|";
   os << "\n";
   for (const auto& r : v.runs) {
     const auto& c = r.counters;
@@ -156,7 +162,7 @@ inline void print_limits(std::ostream& os, const vehicle_report& v) {
     if (electric)
       os << " " << fmt(r.initial_soc, 3) << " → " << fmt(r.final_soc, 3) << " | " << fmt(r.motor_Wh_per_mi(), 0)
          << " | " << fmt(c.battery_power_limit.seconds, 0) << " | " << fmt(c.motor_torque_limit.seconds, 0) << " | "
-         << fmt(c.motor_efficiency_clipped.seconds, 0) << " |";
+         << fmt(c.motor_efficiency_clipped.seconds, 0) << " | " << fmt(c.trace_missed.energy_J / 3.6e6, 3) << " |";
     os << " " << res << " |\n";
   }
   os << "\n";
@@ -184,6 +190,35 @@ void run_into(vehicle_report& out, const PT& pt, const hevsim::drive_cycle& c, c
   out.runs.push_back(hevsim::simulate(pt, c, summary));
   out.runs.back().variant = name;
   out.ranges.push_back(std::move(summary));
+}
+
+/// Runs a hybrid on every cycle and adds its SoC-corrected fuel economy:
+/// the linear two-run correction from `soc_a` and `soc_b`, and the
+/// zero-ΔSoC iteration from `soc_a`.
+template <class PT>
+void run_hybrid_variant(vehicle_report& out, const PT& car, const std::vector<hevsim::drive_cycle>& cycles,
+                        const std::string& variant, double soc_a, double soc_b) {
+  for (const auto& c : cycles) {
+    run_into(out, car, c, variant);
+    auto run_from = [&](double soc) { return hevsim::simulate(car.with_initial_soc(soc), c); };
+    const auto lin = hevsim::linear_soc_correction(run_from, soc_a, soc_b);
+    if (lin.valid) {
+      out.derived[{c.name, variant + " corrected"}] = lin.mpge;
+      out.derived_records.push_back({{"vehicle", out.id}, {"cycle", c.name}, {"variant", variant + " corrected"},
+                                     {"method", "linear two-run (J1711)"}, {"mpge", lin.mpge},
+                                     {"initial_soc_runs", {soc_a, soc_b}},
+                                     {"delta_soc_runs", {lin.a.delta_soc(), lin.b.delta_soc()}},
+                                     {"interpolated", lin.interpolated},
+                                     {"balance_residual_runs", {lin.a.balance_residual(), lin.b.balance_residual()}}});
+    }
+    const auto z = hevsim::zero_delta_soc(run_from, soc_a);
+    if (z.converged) out.derived[{c.name, variant + " zero-ΔSoC"}] = z.run.mpge();  // else no number to show
+    out.derived_records.push_back({{"vehicle", out.id}, {"cycle", c.name}, {"variant", variant + " zero-ΔSoC"},
+                                   {"method", "zero-delta SoC iteration"}, {"mpge", z.run.mpge()},
+                                   {"initial_soc", z.initial_soc}, {"iterations", z.iterations},
+                                   {"net_energy_change_ratio", z.ratio}, {"converged", z.converged},
+                                   {"balance_residual", z.run.balance_residual()}});
+  }
 }
 
 /// One machine-readable record per run.
@@ -225,6 +260,17 @@ inline nlohmann::json to_json(const hevsim::run_result& r, const hevsim::summary
 /// Checks every run: finite numbers and a closed energy balance.
 inline bool check(const vehicle_report& v, std::ostream& err) {
   bool ok = true;
+  for (const auto& d : v.derived_records) {
+    for (const char* key : {"balance_residual", "balance_residual_runs"}) {
+      if (!d.contains(key)) continue;
+      const auto& b = d[key];
+      for (const auto& x : b.is_array() ? b : nlohmann::json::array({b}))
+        if (!(x.get<double>() < 1e-9)) {
+          err << v.id << " " << d["cycle"] << " " << d["variant"] << ": balance residual " << x << "\n";
+          ok = false;
+        }
+    }
+  }
   for (const auto& r : v.runs) {
     const bool finite = std::isfinite(r.fuel_J) && std::isfinite(r.distance_m) &&
                         (std::isfinite(r.mpge()) || r.fuel_J == 0.0) && std::isfinite(r.ledger.residual());

@@ -104,7 +104,7 @@ void run_all(const PT& pt, const std::vector<drive_cycle>& cycles, report::vehic
 
 /// Builds both variants of one vehicle and runs them on the thesis cycles.
 inline report::vehicle_report run_conventional(const conventional_spec& spec, const std::vector<drive_cycle>& cycles) {
-  report::vehicle_report out{spec.id, spec.title, "mpge", spec.published, {}, {}, {}, {}};
+  report::vehicle_report out{spec.id, spec.title, "mpge", spec.published};
   const engine_map_data raw = io::load_engine_map(report::data(std::string("maps/") + spec.engine_map));
   const engine_map_data data = scale_displacement(raw, spec.displacement_L);
   const double idle = 800.0 * units::rpm;  // thesis idle speed; the source maps give none

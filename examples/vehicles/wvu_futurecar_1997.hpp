@@ -29,8 +29,7 @@ inline report::vehicle_report run_futurecar_1997() {
                               {"hwfet", "HWFET", 40.9, 40.8},
                               {"us06", "US06", std::nullopt, 31.9},
                               {"steady_45mph", "45 mph", std::nullopt, 62.9},
-                              {"steady_75mph", "75 mph", std::nullopt, 39.3}},
-                             {}, {}, {}, {}};
+                              {"steady_75mph", "75 mph", std::nullopt, 39.3}}};
 
   const auto engine_data =
       scale_displacement(io::load_engine_map(report::data("maps/advisor_fc_si95_saturn_1p9_dohc.json")), 1.6);
@@ -47,29 +46,6 @@ inline report::vehicle_report run_futurecar_1997() {
   const std::vector<drive_cycle> cycles{report::ftp_with_soak(), report::cycle("hwfet"), report::cycle("us06"),
                                         report::steady_mph(45), report::steady_mph(75)};
 
-  auto run_variant = [&](const auto& car, const std::string& variant) {
-    for (const auto& c : cycles) {
-      report::run_into(out, car, c, variant);
-      // Two-point linear correction from two real runs.
-      const auto lin = linear_soc_correction([&](double soc) { return simulate(car.with_initial_soc(soc), c); }, 0.80,
-                                             0.58);
-      if (lin.valid) {
-        out.derived[{c.name, variant + " corrected"}] = lin.mpge;
-        out.derived_records.push_back({{"vehicle", out.id}, {"cycle", c.name}, {"variant", variant + " corrected"},
-                                       {"method", "linear two-run (J1711)"}, {"mpge", lin.mpge},
-                                       {"delta_soc_runs", {lin.a.delta_soc(), lin.b.delta_soc()}},
-                                       {"interpolated", lin.interpolated}});
-      }
-      const auto z = zero_delta_soc([&](double soc) { return simulate(car.with_initial_soc(soc), c); }, 0.80);
-      out.derived[{c.name, variant + " zero-ΔSoC"}] = z.run.mpge();
-      out.derived_records.push_back({{"vehicle", out.id}, {"cycle", c.name}, {"variant", variant + " zero-ΔSoC"},
-                                     {"method", "zero-delta SoC iteration"}, {"mpge", z.run.mpge()},
-                                     {"initial_soc", z.initial_soc}, {"iterations", z.iterations},
-                                     {"net_energy_change_ratio", z.ratio}, {"converged", z.converged},
-                                     {"balance_residual", z.run.balance_residual()}});
-    }
-  };
-
   const least_power_gear gears{series_common{}.motor_ratio};
   using thesis_car = futurecar97<map_engine<nearest_cell>, thesis_battery, thesis_shift, thermostat, thesis_series_rules>;
   using default_car =
@@ -79,9 +55,14 @@ inline report::vehicle_report run_futurecar_1997() {
   typename thesis_car::params tp{out.id, body, 500.0, {}, shift, {}, {}, {}};
   typename default_car::params dp{out.id, body, 500.0, {}, gears, {}, {}, {}};
   typename hawker_car::params hp{out.id, body, 500.0, {}, gears, {}, {}, {}};
-  run_variant(thesis_car(tp, map_engine<nearest_cell>(engine_data, {idle}), motor, pack, gearbox), "thesis");
-  run_variant(default_car(dp, map_engine<linear_interp>(engine_data, {idle}), motor, pack, gearbox), "default");
-  run_variant(hawker_car(hp, map_engine<linear_interp>(engine_data, {idle}), motor, hawker, gearbox), "default Hawker");
+  // Linear correction from the thesis's start (80 %) and from just below the
+  // engine-on threshold (58 %), so that one run ends charged, one depleted.
+  report::run_hybrid_variant(out, thesis_car(tp, map_engine<nearest_cell>(engine_data, {idle}), motor, pack, gearbox),
+                             cycles, "thesis", 0.80, 0.58);
+  report::run_hybrid_variant(out, default_car(dp, map_engine<linear_interp>(engine_data, {idle}), motor, pack, gearbox),
+                             cycles, "default", 0.80, 0.58);
+  report::run_hybrid_variant(out, hawker_car(hp, map_engine<linear_interp>(engine_data, {idle}), motor, hawker, gearbox),
+                             cycles, "default Hawker", 0.80, 0.58);
   return out;
 }
 
@@ -91,8 +72,7 @@ inline report::vehicle_report run_futurecar_1997_ev() {
   report::vehicle_report out{"wvu_futurecar_1997", "1997 WVU FutureCar, EV mode", "Wh/mi",
                              {{"ftp75", "FUDS (FTP + soak)", 188.0, 168.0},
                               {"hwfet", "HWFET", 149.0, 167.0},
-                              {"us06", "US06", std::nullopt, 262.0}},
-                             {}, {}, {}, {}};
+                              {"us06", "US06", std::nullopt, 262.0}}};
   const map_motor motor(io::load_motor_map(report::data("maps/advisor_mc_pm32ev_uqm_sr218n.json")));
   const thesis_battery pack({324.0, 13.0, 0.52});
   const vehicle_body body = thesis_body(1800, 0.30, 2.05, 0.005);
@@ -111,6 +91,37 @@ inline report::vehicle_report run_futurecar_1997_ev() {
     report::run_into(out, d, c, "default EV");
   }
   return out;
+}
+
+/// How each SoC correction went: the two linear runs' ΔSoC, the zero-ΔSoC
+/// iterations and final net energy change ratio (SAE J1711 accepts < 1 %).
+inline void print_soc_corrections(std::ostream& os, const report::vehicle_report& v) {
+  os << "SoC corrections:\n\n| cycle | variant | linear: ΔSoC of the two runs | linear mpge | interpolated | "
+        "zero-ΔSoC: start SoC | iterations | final ΔE/E_fuel | converged | mpge |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::map<std::pair<std::string, std::string>, const nlohmann::json*> lin, zero;
+  for (const auto& r : v.derived_records) {
+    const std::string variant = r["variant"];
+    if (r["method"] == "zero-delta SoC iteration") zero[{r["cycle"], variant.substr(0, variant.size() - std::string(" zero-ΔSoC").size())}] = &r;
+    else lin[{r["cycle"], variant.substr(0, variant.size() - std::string(" corrected").size())}] = &r;
+  }
+  for (const auto& [key, z] : zero) {
+    const auto it = lin.find(key);
+    os << "| " << key.first << " | " << key.second << " | ";
+    if (it != lin.end()) {
+      const auto& l = *it->second;
+      os << report::fmt(l["delta_soc_runs"][0].get<double>(), 3) << ", " << report::fmt(l["delta_soc_runs"][1].get<double>(), 3)
+         << " | " << report::fmt(l["mpge"].get<double>()) << " | " << (l["interpolated"].get<bool>() ? "yes" : "no") << " | ";
+    } else {
+      os << "– | – | – | ";
+    }
+    const auto& zz = *z;
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%+.2f %%", 100.0 * zz["net_energy_change_ratio"].get<double>());
+    os << report::fmt(zz["initial_soc"].get<double>(), 3) << " | " << zz["iterations"].get<int>() << " | " << ratio
+       << " | " << (zz["converged"].get<bool>() ? "yes" : "no") << " | "
+       << (zz["mpge"].is_number() ? report::fmt(zz["mpge"].get<double>()) : std::string("–")) << " |\n";
+  }
+  os << "\n";
 }
 
 inline const report::table_columns futurecar_columns{

@@ -23,11 +23,13 @@
 #include <hevsim/components/map_motor.hpp>
 #include <hevsim/components/thesis_lookup.hpp>
 
+#include <hevsim/control/load_following.hpp>
 #include <hevsim/control/shift.hpp>
 #include <hevsim/control/thermostat.hpp>
 
 #include <hevsim/powertrains/conventional.hpp>
 #include <hevsim/powertrains/electric.hpp>
+#include <hevsim/powertrains/parallel.hpp>
 #include <hevsim/powertrains/series.hpp>
 
 #include <hevsim/io/csv.hpp>

@@ -1,0 +1,107 @@
+#pragma once
+// The 1998 WVU FutureCar (thesis §4.3): a parallel hybrid, 1584 kg, Cd 0.31,
+// A 2.05 m², μ 0.0065; Saturn 1.9 L DOHC map scaled to 1.6 L and the UQM
+// SR218N motor (ratio 1.65) on one shaft ahead of the thesis's 5-speed
+// manual (final drive 3.9 by the thesis's rule for a 200–250 N·m map); a
+// clutch that slips below 1000 rpm; semi-load-following control (engine
+// 0.8·Pt + CRG once warm, CRG = (0.8 − SoC)·70 kW + 5 kW, torque caps 40 N·m
+// below 1500 rpm and 100 N·m above); regen limit 35 kW, none below 5 m/s;
+// thesis pack 324 V, 13 Ah, 0.52 Ω; start at 70 % SoC.
+//
+// Variants: thesis (printed PAR module with the transmission loss counted
+// once), default (physical rules; hysteresis shift schedule on the engine,
+// capped at the motor's top speed), and default with 27 Hawker modules.
+// EV runs (engine never on) give the electric consumption the thesis
+// reports: motor electrical energy plus battery loss, per mile.
+#include "common/report.hpp"
+#include "vehicles/thesis_conventional.hpp"
+#include "vehicles/wvu_futurecar_1997.hpp"
+
+namespace vehicles {
+
+using namespace hevsim;
+
+struct futurecar98_parts {
+  engine_map_data engine;
+  map_motor motor;
+  thesis_battery pack;
+  rint_battery hawker;
+  vehicle_body body;
+  manual_gearbox_5 gearbox;
+  thesis_shift thesis_gears;
+  hysteresis_shift default_gears;
+};
+
+inline futurecar98_parts futurecar98() {
+  const map_motor motor(io::load_motor_map(report::data("maps/advisor_mc_pm32ev_uqm_sr218n.json")));
+  const double tmax = motor.map_torque_max();
+  hysteresis_shift gears;
+  gears.overspeed_rpm = units::to_rpm(motor.max_speed()) / parallel_common{}.motor_ratio;  // keep the motor in its map
+  return {scale_displacement(io::load_engine_map(report::data("maps/advisor_fc_si95_saturn_1p9_dohc.json")), 1.6),
+          motor,
+          thesis_battery({324.0, 13.0, 0.52}),
+          rint_battery(io::load_battery_module(report::data("batteries/advisor_ess_pb12_hawker_genesis_12ah.json")),
+                       {27, 1, 22.0}),
+          thesis_body(1584, 0.31, 2.05, 0.0065),
+          thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8),
+          thesis_shift_for(box::manual5, tmax),
+          gears};
+}
+
+inline report::vehicle_report run_futurecar_1998() {
+  report::vehicle_report out{"wvu_futurecar_1998", "1998 WVU FutureCar (parallel hybrid)", "mpge",
+                             {{"ftp75", "FUDS (FTP + soak)", std::nullopt, 49.0},
+                              {"hwfet", "HWFET", std::nullopt, 55.5},
+                              {"us06", "US06", std::nullopt, 32.2}}};
+  const auto parts = futurecar98();
+  const double idle = 800.0 * units::rpm;
+  const std::vector<drive_cycle> cycles{report::ftp_with_soak(), report::cycle("hwfet"), report::cycle("us06")};
+
+  using thesis_car = parallel<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift,
+                              semi_load_following, thesis_parallel_rules>;
+  using default_car = parallel<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, hysteresis_shift,
+                               semi_load_following, physical_parallel_rules>;
+  using hawker_car = parallel<map_engine<linear_interp>, rint_battery, manual_gearbox_5, hysteresis_shift,
+                              semi_load_following, physical_parallel_rules>;
+  const thesis_car t({out.id, parts.body, 500.0, {}, parts.thesis_gears, {}, {}, {}},
+                     map_engine<nearest_cell>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox);
+  const default_car d({out.id, parts.body, 500.0, {}, parts.default_gears, {}, {}, {}},
+                      map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox);
+  const hawker_car h({out.id, parts.body, 500.0, {}, parts.default_gears, {}, {}, {}},
+                     map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.hawker, parts.gearbox);
+  // Linear correction from the thesis's start (70 %) and from 85 %, where the
+  // thermostat keeps the engine off until 60 %: one run ends charged, one depleted.
+  report::run_hybrid_variant(out, t, cycles, "thesis", 0.70, 0.85);
+  report::run_hybrid_variant(out, d, cycles, "default", 0.70, 0.85);
+  report::run_hybrid_variant(out, h, cycles, "default Hawker", 0.70, 0.85);
+  return out;
+}
+
+/// EV runs: the parallel car with the engine never on; the thesis's figure
+/// for the parallel is motor electrical energy plus battery loss per mile.
+inline report::vehicle_report run_futurecar_1998_ev() {
+  report::vehicle_report out{"wvu_futurecar_1998", "1998 WVU FutureCar, EV mode", "Wh/mi",
+                             {{"ftp75", "FUDS (FTP + soak)", std::nullopt, 188.0},
+                              {"hwfet", "HWFET", std::nullopt, 187.0},
+                              {"us06", "US06", std::nullopt, 394.0}}};
+  out.wh_includes_battery_loss = true;
+  const auto parts = futurecar98();
+  const double idle = 800.0 * units::rpm;
+  parallel_common common;
+  common.initial_soc = 1.0;
+  using thesis_ev = parallel<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift,
+                             parallel_engine_never_on, thesis_parallel_rules>;
+  using default_ev = parallel<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, hysteresis_shift,
+                              parallel_engine_never_on, physical_parallel_rules>;
+  const thesis_ev t({out.id, parts.body, 500.0, common, parts.thesis_gears, {}, {}, {}},
+                    map_engine<nearest_cell>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox);
+  const default_ev d({out.id, parts.body, 500.0, common, parts.default_gears, {}, {}, {}},
+                     map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox);
+  for (const auto& c : {report::ftp_with_soak(), report::cycle("hwfet"), report::cycle("us06")}) {
+    report::run_into(out, t, c, "thesis EV");
+    report::run_into(out, d, c, "default EV");
+  }
+  return out;
+}
+
+}  // namespace vehicles

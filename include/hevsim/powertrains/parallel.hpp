@@ -1,0 +1,458 @@
+#pragma once
+/// @file
+/// The parallel hybrid: engine and motor on one shaft ahead of a stepped
+/// gearbox (the motor through a torque coupler of ratio `motor_ratio`), a
+/// clutch that slips below a minimum shaft speed, the battery on the bus
+/// with the accessories.
+///
+/// Rule sets:
+/// - `thesis_parallel_rules`: the printed PAR module (§5.3), with the
+///   transmission loss counted once (§9 item 3 corrected) and the battery
+///   limited beyond its power limit (item 6); the clutch slip is not in the
+///   balance, as in the original (its energy is reported beside it).
+/// - `physical_parallel_rules` (default): losses booked where they occur
+///   (gearbox input − output in both directions, clutch slip), engine
+///   torque at the current shaft speed within its full-load curve, idle
+///   fuel from the map, the motor's measured power map and envelope, the
+///   cycle's key-on signal and a cold start by running time.
+#include <boost/hana/define_struct.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+
+#include <hevsim/components/battery.hpp>
+#include <hevsim/components/cold_start.hpp>
+#include <hevsim/components/electric_bus.hpp>
+#include <hevsim/components/gearbox.hpp>
+#include <hevsim/components/map_engine.hpp>
+#include <hevsim/components/map_motor.hpp>
+#include <hevsim/control/load_following.hpp>
+#include <hevsim/control/shift.hpp>
+#include <hevsim/core/cycle.hpp>
+#include <hevsim/core/ledger.hpp>
+#include <hevsim/core/results.hpp>
+#include <hevsim/core/road_load.hpp>
+#include <hevsim/core/units.hpp>
+
+namespace hevsim {
+
+struct parallel_point {
+  BOOST_HANA_DEFINE_STRUCT(parallel_point,
+    (double, accel_mps2),
+    (double, wheel_W),
+    (double, gear),
+    (double, shaft_rad_s),      ///< engine-side shaft speed (>= the clutch's minimum)
+    (double, gearbox_in_rad_s),
+    (double, engine_mode),
+    (double, engine_Nm),
+    (double, engine_W),
+    (double, fuel_W),
+    (double, motor_rad_s),
+    (double, motor_Nm),
+    (double, motor_elec_W),
+    (double, motor_efficiency),
+    (double, clutch_slip_W),
+    (double, battery_W),
+    (double, battery_V),
+    (double, battery_A),
+    (double, soc),
+    (double, brakes_W)
+  );
+};
+
+struct parallel_output {
+  parallel_point point{};
+  energy_accounts flows{};
+  step_events events{};
+  double crank_W = 0.0;
+  double motor_electrical_W = 0.0;
+  double unbooked_clutch_slip_W = 0.0;  ///< thesis rules: slip the original kept out of the balance
+};
+
+struct parallel_state {
+  gear_state drive{};
+  load_following_state control{};
+  battery_state battery{};
+  double engine_run_s = 0.0;
+  double engine_speed = 0.0;  ///< last step's engine speed, rad/s (thesis torque caps)
+};
+
+struct parallel_common {
+  double motor_ratio = 1.65;            ///< motor speed / shaft speed
+  double regen_limit_W = 35000.0;       ///< largest braking power handed back at the wheels, W
+  double regen_min_speed_mps = 5.0;     ///< no regeneration below this vehicle speed
+  double min_shaft_speed_rad_s = 1000.0 * units::rpm;  ///< below it the clutch slips
+  double initial_soc = 0.70;
+};
+
+namespace detail {
+/// Regeneration limits at the wheels: what the brakes take, and what is left.
+inline double regen_limited(double p_w, double v, const parallel_common& cm, double& brakes) noexcept {
+  if (p_w < -cm.regen_limit_W) {
+    brakes += -p_w - cm.regen_limit_W;
+    p_w = -cm.regen_limit_W;
+  }
+  if (p_w < 0.0 && v < cm.regen_min_speed_mps) {
+    brakes += -p_w;
+    p_w = 0.0;
+  }
+  return p_w;
+}
+
+template <Battery B, class Out>
+inline battery_output book_parallel_bus(const B& battery, battery_state& s, double motor_e, double acc, double dt,
+                                        Out& out) noexcept {
+  const bus_output bus = electric_bus::step(battery, s, motor_e, acc, 0.0, dt);
+  const battery_output& b = bus.battery;
+  out.events.battery_power_limited = b.power_limited;
+  out.events.soc_limited = b.soc_limited;
+  out.events.battery_shortfall_W = bus.shortfall_W + bus.dumped_W;
+  out.flows.sources.unserved += bus.shortfall_W;
+  out.flows.sinks.brakes += bus.dumped_W;
+  out.flows.sinks.battery_loss = b.loss_W;
+  out.flows.stored.battery = -b.chemical_W;
+  out.point.battery_W = b.terminal_W;
+  out.point.battery_V = b.terminal_V;
+  out.point.battery_A = b.current_A;
+  out.point.soc = s.soc;
+  return b;
+}
+}  // namespace detail
+
+/// The printed PAR module (thesis-model.md §5.3).
+struct thesis_parallel_rules {
+  static constexpr const char* name = "thesis";
+  static constexpr reporting_units conventions{units::mile_thesis, units::gasoline_gallon_thesis_J};
+
+  double idle_fuel_W = 3000.0;
+  std::size_t soak_first = 1357, soak_last = 1990;
+  double cold_start_steps = 240.0;
+
+  template <class PT>
+  parallel_output step(const PT& pt, parallel_state& s, const drive_cycle& c, std::size_t k) const noexcept {
+    parallel_output out;
+    const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
+    const auto& cm = pt.common();
+    out.point.accel_mps2 = d.accel_mps2;
+    out.point.wheel_W = d.wheel_W();
+    out.point.soc = s.battery.soc;
+    if (k == 0) return out;
+    const std::size_t i = k + 1;
+    const bool in_soak = i >= soak_first && i <= soak_last;
+
+    double brakes = 0.0;
+    const double p_t = detail::regen_limited(d.wheel_W(), d.speed_mps, cm, brakes);
+    const double acc = in_soak ? 0.0 : pt.accessory_W();
+
+    // Controller: thermostat on the previous SoC, engine power with the
+    // torque cap at the previous step's engine speed.
+    const engine_command cmd = pt.controller().decide(s.control, s.battery.soc, p_t, s.engine_speed);
+    double p_eng = in_soak ? 0.0 : cmd.power_W;
+    double fuel = cmd.mode == engine_mode::idle ? idle_fuel_W : 0.0;
+
+    // Gearbox on |Pt| with the motor's map; shaft held at its minimum speed.
+    const auto& gb = pt.gearbox();
+    std::size_t gear = 1;
+    double w_in = 0.0, eta = 0.95;
+    if (d.wheel_speed >= 0.01) {
+      gear = pt.shift().select(gb, pt.motor(), shift_query{s.drive.gear, d.wheel_speed, std::abs(p_t), 0.0,
+                                                           s.drive.since_shift_s, k});
+      w_in = gb.input_speed(gear, d.wheel_speed);
+      eta = gb.gear_efficiency(gear, w_in) * gb.final_drive_efficiency;
+    }
+    note_gear(s.drive, gear, c.dt_s, out.events);
+    const double loss = d.wheel_speed >= 0.01 ? std::abs(p_t) * (1.0 - eta) : 0.0;
+    double w_m = w_in * cm.motor_ratio;
+    const double w_m_min = cm.min_shaft_speed_rad_s * cm.motor_ratio;
+    if (w_m < w_m_min) {
+      w_m = w_m_min;
+      // The original's side record of the slip (not in its balance).
+      out.unbooked_clutch_slip_W = (w_m / cm.motor_ratio - w_in) * (p_t / (2.0 * w_m / cm.motor_ratio));
+    }
+
+    // Motor takes the rest; the loss is counted once (§9 item 3 corrected).
+    const double p_m = p_t - p_eng + loss;
+    const double t_m = p_m / w_m;
+    const motor_point mp = pt.motor().template run<motor_model::thesis>(w_m, t_m);
+    out.events.motor_map_outside = mp.outside_map;
+    out.events.motor_efficiency_clipped = mp.clipped;
+
+    // Engine on the same shaft.
+    const double w_e = w_m / cm.motor_ratio;
+    const double t_e = p_eng / w_e;
+    if (cmd.mode == engine_mode::deliver && p_eng > 0.0) {
+      thesis_lookup_result look = pt.engine().thesis_efficiency(w_e, t_e);
+      if (look.efficiency == 0.0) look.efficiency = 0.28;
+      out.events.thesis_fallback = look.flag != thesis_lookup_flag::none;
+      fuel = p_eng / look.efficiency;
+    }
+    s.engine_speed = is_running(cmd.mode) ? w_e : 0.0;
+    if (fuel > 1.0) s.engine_run_s += 1.0;  // the PAR module counts fuelled steps
+    const double n = s.engine_run_s;
+    if (c.cold_start && fuel > 1.0 && n < cold_start_steps) fuel *= 2.0 - n / cold_start_steps;
+
+    detail::book_parallel_bus(pt.battery(), s.battery, mp.electrical_W, acc, c.dt_s, out);
+    pt.controller().update(s.control, s.battery.soc);
+
+    out.events.engine_on = fuel > 0.0;
+    out.crank_W = p_eng;
+    out.motor_electrical_W = mp.electrical_W;
+    auto& p = out.point;
+    p.gear = static_cast<double>(gear);
+    p.shaft_rad_s = w_e;
+    p.gearbox_in_rad_s = w_in;
+    p.engine_mode = static_cast<double>(cmd.mode);
+    p.engine_Nm = t_e;
+    p.engine_W = p_eng;
+    p.fuel_W = fuel;
+    p.motor_rad_s = w_m;
+    p.motor_Nm = t_m;
+    p.motor_elec_W = mp.electrical_W;
+    p.motor_efficiency = mp.efficiency;
+    p.clutch_slip_W = out.unbooked_clutch_slip_W;
+    p.brakes_W = brakes;
+
+    auto& f = out.flows;
+    f.sources.fuel = fuel;
+    f.sinks.aero = d.aero_W;
+    f.sinks.rolling = d.rolling_W;
+    f.sinks.brakes += brakes;
+    f.sinks.engine_loss = fuel - p_eng;
+    f.sinks.motor_loss = mp.electrical_W - mp.mechanical_W;
+    f.sinks.gearbox = mp.mechanical_W + p_eng - p_t;  // = the loss while moving
+    f.sinks.accessories = acc;
+    f.stored.kinetic = d.inertia_W;
+    f.stored.potential = d.grade_W;
+    return out;
+  }
+};
+
+/// The hevsim default parallel rules.
+struct physical_parallel_rules {
+  static constexpr const char* name = "default";
+  static constexpr reporting_units conventions{units::mile, units::gasoline_gallon_epa_J};
+
+  double stopped_wheel_speed = 1e-3;
+
+  template <class PT>
+  parallel_output step(const PT& pt, parallel_state& s, const drive_cycle& c, std::size_t k) const noexcept {
+    parallel_output out;
+    const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
+    const auto& cm = pt.common();
+    const auto& gb = pt.gearbox();
+    const auto& eng = pt.engine();
+    const auto& mot = pt.motor();
+    const bool key = c.key_is_on(k);
+    const double acc = key ? pt.accessory_W() : 0.0;
+    const bool moving = d.wheel_speed >= stopped_wheel_speed;
+
+    double brakes = 0.0, unserved = 0.0, slip = 0.0, loss_gb = 0.0, loss_fd = 0.0;
+    const double p_w = detail::regen_limited(d.wheel_W(), d.speed_mps, cm, brakes);
+
+    // Gear and the driveline back to the gearbox input.
+    std::size_t gear = 1;
+    double w_in = 0.0, gb_in = 0.0;
+    if (moving) {
+      gear = pt.shift().select(gb, eng, shift_query{s.drive.gear, d.wheel_speed, p_w, acc, s.drive.since_shift_s, k});
+      w_in = gb.input_speed(gear, d.wheel_speed);
+      const double eta_g = gb.gear_efficiency(gear, w_in), eta_fd = gb.final_drive_efficiency;
+      const double fd_in = p_w >= 0.0 ? p_w / eta_fd : p_w * eta_fd;
+      gb_in = p_w >= 0.0 ? fd_in / eta_g : fd_in * eta_g;
+      loss_fd = fd_in - p_w;
+      loss_gb = gb_in - fd_in;
+    } else {
+      brakes += std::max(0.0, -p_w);
+    }
+    note_gear(s.drive, gear, c.dt_s, out.events);
+
+    // The clutch holds the shaft at its minimum speed and slips below it.
+    const double w_s = std::max(w_in, cm.min_shaft_speed_rad_s);
+    double shaft_W = gb_in;
+    if (moving && w_in < cm.min_shaft_speed_rad_s && gb_in > 0.0) {
+      const double t_clutch = gb_in / w_in;
+      shaft_W = t_clutch * w_s;
+      slip = shaft_W - gb_in;
+    } else if (!moving || w_in < cm.min_shaft_speed_rad_s) {
+      // At rest, or coasting with the clutch open: nothing crosses it.
+      if (gb_in < 0.0) brakes += -gb_in + loss_gb + loss_fd, loss_gb = loss_fd = 0.0;
+      shaft_W = 0.0;
+    }
+
+    // Engine command; the engine runs at the shaft speed within full load.
+    engine_command cmd = key ? pt.controller().decide(s.control, s.battery.soc, shaft_W, w_s)
+                             : engine_command{engine_mode::off, 0.0};
+    if (cmd.mode == engine_mode::last_cooldown) cmd.mode = engine_mode::off;
+    double t_e = 0.0;
+    if (cmd.mode == engine_mode::deliver) {
+      t_e = cmd.power_W / w_s;
+      const double t_max = eng.max_torque(w_s);
+      if (t_e > t_max) {
+        out.events.engine_torque_limited = true;
+        out.events.engine_torque_excess_Nm = t_e - t_max;
+        t_e = t_max;
+      }
+    }
+    double p_eng = t_e * w_s;
+
+    // The motor takes the rest, within its envelope: a drive shortfall is
+    // missed; a charge it cannot absorb first throttles the engine back,
+    // then goes to the brakes.
+    const double w_m = w_s * cm.motor_ratio;
+    double t_m = (shaft_W - p_eng) / w_m;
+    const double t_hi = mot.max_torque(w_m), t_lo = mot.min_torque(w_m);
+    if (t_m > t_hi) {
+      out.events.motor_torque_limited = true;
+      out.events.motor_torque_excess_Nm = t_m - t_hi;
+      unserved += (t_m - t_hi) * w_m;
+      t_m = t_hi;
+    } else if (t_m < t_lo) {
+      out.events.motor_torque_limited = true;
+      out.events.motor_torque_excess_Nm = t_lo - t_m;
+      double excess = (t_lo - t_m) * w_m;
+      const double cut = std::min(excess, p_eng);
+      p_eng -= cut;
+      t_e = p_eng / w_s;
+      excess -= cut;
+      brakes += excess;
+      t_m = t_lo;
+    }
+    // At rest with nothing to do the machine is stopped (no idle losses).
+    const bool motor_turning = moving || p_eng > 0.0 || t_m != 0.0;
+    const motor_point mp = motor_turning ? mot.run(w_m, t_m) : motor_point{0, 0, 0, 0, false, false};
+    out.events.motor_map_outside = mp.outside_map;
+
+    // Fuel.
+    double fuel = 0.0;
+    if (is_running(cmd.mode)) {
+      const engine_fuel ef = eng.fuel(w_s, t_e);
+      fuel = ef.fuel_W;
+      out.events.engine_map_clamped = ef.outside_map;
+      if (c.cold_start) fuel *= pt.cold_start().factor(s.engine_run_s);
+      s.engine_run_s += c.dt_s;
+    }
+    s.engine_speed = is_running(cmd.mode) ? w_s : 0.0;
+
+    detail::book_parallel_bus(pt.battery(), s.battery, mp.electrical_W, acc, c.dt_s, out);
+    pt.controller().update(s.control, s.battery.soc);
+    out.flows.sources.unserved += unserved;
+    out.events.unserved_W = out.flows.sources.unserved;
+
+    out.events.engine_on = is_running(cmd.mode);
+    out.crank_W = p_eng;
+    out.motor_electrical_W = mp.electrical_W;
+    auto& p = out.point;
+    p.accel_mps2 = d.accel_mps2;
+    p.wheel_W = d.wheel_W();
+    p.gear = static_cast<double>(gear);
+    p.shaft_rad_s = w_s;
+    p.gearbox_in_rad_s = w_in;
+    p.engine_mode = static_cast<double>(cmd.mode);
+    p.engine_Nm = t_e;
+    p.engine_W = p_eng;
+    p.fuel_W = fuel;
+    p.motor_rad_s = w_m;
+    p.motor_Nm = t_m;
+    p.motor_elec_W = mp.electrical_W;
+    p.motor_efficiency = mp.efficiency;
+    p.clutch_slip_W = slip;
+    p.brakes_W = brakes;
+
+    auto& f = out.flows;
+    f.sources.fuel = fuel;
+    f.sinks.aero = d.aero_W;
+    f.sinks.rolling = d.rolling_W;
+    f.sinks.brakes += brakes;
+    f.sinks.engine_loss = fuel - p_eng;
+    f.sinks.clutch = slip;
+    f.sinks.gearbox = loss_gb;
+    f.sinks.final_drive = loss_fd;
+    f.sinks.motor_loss = mp.electrical_W - mp.mechanical_W;
+    f.sinks.accessories = acc;
+    f.stored.kinetic = d.inertia_W;
+    f.stored.potential = d.grade_W;
+    return out;
+  }
+};
+
+/// A parallel hybrid as a type.
+template <class Engine, Battery B, Gearbox G, class Shift, class Controller, class Rules,
+          ColdStartModel ColdStart = linear_cold_start, AccelerationScheme Accel = five_point_acceleration>
+class parallel {
+ public:
+  using engine_type = Engine;
+  using battery_type = B;
+  using gearbox_type = G;
+  using state_type = parallel_state;
+  using output_type = parallel_output;
+  using acceleration = Accel;
+
+  struct params {
+    std::string vehicle_id;
+    vehicle_body body;
+    double accessory_W = 500.0;  ///< on the electric bus, W; >= 0
+    parallel_common common{};
+    Shift shift{};
+    Controller controller{};
+    Rules rules{};
+    ColdStart cold_start{};
+  };
+
+  /// @throws data_error if a parameter is out of range.
+  parallel(params p, Engine engine, map_motor motor, B battery, G gearbox)
+      : p_(std::move(p)), engine_(std::move(engine)), motor_(std::move(motor)), battery_(std::move(battery)),
+        gearbox_(gearbox) {
+    p_.body.validate();
+    gearbox_.validate(units::to_rpm(motor_.max_speed()));
+    auto need = [&](bool ok, const char* f, double v) {
+      if (!ok) throw data_error(detail::concat("parallel '", p_.vehicle_id, "': ", f, " out of range (", v, ")"));
+    };
+    need(p_.accessory_W >= 0.0, "accessory_W", p_.accessory_W);
+    need(p_.common.motor_ratio > 0.0, "motor_ratio", p_.common.motor_ratio);
+    need(p_.common.regen_limit_W >= 0.0, "regen_limit_W", p_.common.regen_limit_W);
+    need(p_.common.min_shaft_speed_rad_s > 0.0, "min_shaft_speed_rad_s", p_.common.min_shaft_speed_rad_s);
+    need(p_.common.initial_soc >= 0.0 && p_.common.initial_soc <= 1.0, "initial_soc", p_.common.initial_soc);
+  }
+
+  [[nodiscard]] state_type initial_state(const drive_cycle&) const noexcept {
+    state_type s;
+    s.battery.soc = p_.common.initial_soc;
+    return s;
+  }
+  [[nodiscard]] output_type step(state_type& s, const drive_cycle& c, std::size_t k) const noexcept {
+    return p_.rules.step(*this, s, c, k);
+  }
+  [[nodiscard]] double state_of_charge(const state_type& s) const noexcept { return s.battery.soc; }
+
+  [[nodiscard]] reporting_units conventions() const noexcept { return Rules::conventions; }
+  [[nodiscard]] const std::string& vehicle_id() const noexcept { return p_.vehicle_id; }
+  [[nodiscard]] std::string variant_name() const { return Rules::name; }
+  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine_.fuel_J_per_L(); }
+
+  [[nodiscard]] const vehicle_body& body() const noexcept { return p_.body; }
+  [[nodiscard]] const parallel_common& common() const noexcept { return p_.common; }
+  [[nodiscard]] const Engine& engine() const noexcept { return engine_; }
+  [[nodiscard]] const map_motor& motor() const noexcept { return motor_; }
+  [[nodiscard]] const B& battery() const noexcept { return battery_; }
+  [[nodiscard]] const G& gearbox() const noexcept { return gearbox_; }
+  [[nodiscard]] const Shift& shift() const noexcept { return p_.shift; }
+  [[nodiscard]] const Controller& controller() const noexcept { return p_.controller; }
+  [[nodiscard]] const ColdStart& cold_start() const noexcept { return p_.cold_start; }
+  [[nodiscard]] double accessory_W() const noexcept { return p_.accessory_W; }
+  [[nodiscard]] parallel with_initial_soc(double soc) const {
+    parallel copy = *this;
+    copy.p_.common.initial_soc = soc;
+    return copy;
+  }
+
+ private:
+  params p_;
+  Engine engine_;
+  map_motor motor_;
+  B battery_;
+  G gearbox_;
+};
+
+}  // namespace hevsim

@@ -5,7 +5,9 @@
 //   validation_report --out DIR   print the report, write DIR/validation.md and DIR/results.json
 //   validation_report --check     run everything, check every balance, write nothing
 #include "vehicles/thesis_conventional.hpp"
+#include "vehicles/saturn_transmissions.hpp"
 #include "vehicles/wvu_futurecar_1997.hpp"
+#include "vehicles/wvu_futurecar_1998.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -104,6 +106,28 @@ about 29 kW: those steps are counted (pack-limited, trace missed).
 
 )";
 
+const char* futurecar98_note = R"(The thesis reports no measured values for this car. Its US06 result is
+flagged in the thesis as wrong because the power peaks exceed what the pack
+can deliver: the limits table shows how many seconds hevsim's pack was
+limited, how many seconds the trace was missed and the energy not
+delivered, instead of a silent number. Electric consumption (EV mode) is,
+as the thesis defines it for this car, motor electrical energy plus battery
+loss per mile. The linear correction here starts one run at 70 % (the
+thesis's start) and one at 85 %, where the thermostat keeps the engine off
+until 60 %.
+
+)";
+
+const char* cvt_note = R"(The thesis's CVT table is unpublished; the loss map here is the Subaru
+Justy ECVT's (a push-belt unit; its efficiency includes the final drive, so
+no separate differential loss is booked). The thesis CVT variant follows the
+printed ratio rules and its 3 + 3 loss iterations from 150 W; the default
+solves the loss to 1e-6 W and sets the ratio from the engine's
+best-efficiency line, held to the belt's 0.46–2.6 range (the seconds where
+that range binds, and where the map is left, are counted).
+
+)";
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -129,6 +153,10 @@ int main(int argc, char** argv) {
     const std::size_t n_conventional = all.size();
     all.push_back(vehicles::run_futurecar_1997());
     all.push_back(vehicles::run_futurecar_1997_ev());
+    all.push_back(vehicles::run_futurecar_1998());
+    all.push_back(vehicles::run_futurecar_1998_ev());
+    const std::size_t n_hybrid_end = all.size();
+    all.push_back(vehicles::run_saturn_transmissions());
 
     std::ostringstream md;
     md << preamble;
@@ -137,7 +165,10 @@ int main(int argc, char** argv) {
       const auto& v = all[k];
       if (k == 0) md << "## Conventional vehicles (thesis §4.1)\n\n";
       if (k == n_conventional) md << "## Series hybrid (thesis §4.2)\n\n" << futurecar_note;
+      if (k == n_conventional + 2) md << "## Parallel hybrid (thesis §4.3)\n\n" << futurecar98_note;
+      if (k == n_hybrid_end) md << "## Transmissions: manual, automatic and push-belt CVT (thesis §4.4)\n\n" << cvt_note;
       if (k < n_conventional) report::print_table(md, v);
+      else if (k >= n_hybrid_end) report::print_table(md, v, vehicles::saturn_transmission_columns);
       else report::print_table(md, v, v.quantity == "Wh/mi" ? vehicles::ev_columns : vehicles::futurecar_columns);
       if (!v.derived_records.empty()) vehicles::print_soc_corrections(md, v);
       md << "Runs, limits and balance:\n\n";

@@ -144,11 +144,16 @@ inline void print_table(std::ostream& os, const vehicle_report& v, const table_c
 /// Counters and balance of every run, for the reader who wants to see the limits.
 inline void print_limits(std::ostream& os, const vehicle_report& v) {
   const bool electric = std::any_of(v.runs.begin(), v.runs.end(), [](const auto& r) { return r.initial_soc > 0.0; });
+  const bool cvt = std::any_of(v.runs.begin(), v.runs.end(), [](const auto& r) {
+    const auto& c = r.counters;
+    return c.cvt_map_outside.steps + c.cvt_ratio_limit.steps + c.cvt_not_converged.steps > 0;
+  });
   os << "| cycle | variant | distance mi | fuel MJ | L/100 km | mean engine η | shifts | reversals ≤3 s | "
         "trace missed s | WOT-limited s | map edge s | thesis fallback s |";
   if (electric) os << " SoC start → end | motor Wh/mi | pack-limited s | motor-limited s | η clipped s | not delivered kWh |";
+  if (cvt) os << " CVT map edge s | CVT ratio-limited s | CVT not converged s |";
   os << " balance residual |\n|";
-  for (int k = 0; k < (electric ? 19 : 13); ++k) os << "---|";
+  for (int k = 0; k < 13 + (electric ? 6 : 0) + (cvt ? 3 : 0); ++k) os << "---|";
   os << "\n";
   for (const auto& r : v.runs) {
     const auto& c = r.counters;
@@ -163,6 +168,9 @@ inline void print_limits(std::ostream& os, const vehicle_report& v) {
       os << " " << fmt(r.initial_soc, 3) << " → " << fmt(r.final_soc, 3) << " | " << fmt(r.motor_Wh_per_mi(), 0)
          << " | " << fmt(c.battery_power_limit.seconds, 0) << " | " << fmt(c.motor_torque_limit.seconds, 0) << " | "
          << fmt(c.motor_efficiency_clipped.seconds, 0) << " | " << fmt(c.trace_missed.energy_J / 3.6e6, 3) << " |";
+    if (cvt)
+      os << " " << fmt(c.cvt_map_outside.seconds, 0) << " | " << fmt(c.cvt_ratio_limit.seconds, 0) << " | "
+         << fmt(c.cvt_not_converged.seconds, 0) << " |";
     os << " " << res << " |\n";
   }
   os << "\n";

@@ -16,6 +16,7 @@
 
 #include <hevsim/components/battery.hpp>
 #include <hevsim/components/cold_start.hpp>
+#include <hevsim/components/cvt.hpp>
 #include <hevsim/components/electric_bus.hpp>
 #include <hevsim/components/engine_data.hpp>
 #include <hevsim/components/gearbox.hpp>
@@ -23,6 +24,7 @@
 #include <hevsim/components/map_motor.hpp>
 #include <hevsim/components/thesis_lookup.hpp>
 
+#include <hevsim/control/cvt_ratio.hpp>
 #include <hevsim/control/load_following.hpp>
 #include <hevsim/control/shift.hpp>
 #include <hevsim/control/thermostat.hpp>

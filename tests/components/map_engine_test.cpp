@@ -96,14 +96,17 @@ TEST_CASE("map_engine: below the lowest torque row the fuel follows the Willans 
   CHECK(e.fuel(150.0, 0.0).fuel_W == doctest::Approx(2000.0));
 }
 
-TEST_CASE("map_engine: the Willans extension is floored at zero fuel") {
+TEST_CASE("map_engine: below zero torque fuel falls linearly to the fuel cut at the closed-throttle torque") {
   const auto e = hand_engine();
-  // ω = 100, T = −10: 0.10 − 20·0.0075 = −0.05 g/s → floored to 0.
+  // ω = 100: the closed-throttle torque is −10 N·m, so T = −10 is the fuel cut.
   const auto f = e.fuel(100.0, -10.0);
   CHECK(f.fuel_W == 0.0);
-  CHECK(f.extrapolated);
-  // ω = 200, T = −10: 0.20 − 20·0.0125 = −0.05 → 0.
-  CHECK(e.fuel(200.0, -10.0).fuel_W == 0.0);
+  CHECK(e.fuel(100.0, -15.0).fuel_W == 0.0);  // beyond the cut: still nothing
+  // ω = 200: closed throttle −20 N·m, no-load fuel 3000 W (test above); at
+  // T = −10, halfway from 0 to −20: 3000·(−10 − (−20))/20 = 1500 W.
+  CHECK(e.fuel(200.0, -10.0).fuel_W == doctest::Approx(1500.0));
+  // Continuous at 0 N·m: just below equals the no-load value.
+  CHECK(e.fuel(200.0, -1e-9).fuel_W == doctest::Approx(3000.0));
   CHECK(e.efficiency(100.0, -10.0) == 0.0);  // no fuel: efficiency reported as 0
 }
 

@@ -29,8 +29,9 @@ struct engine_fuel {
 ///
 /// Below the lowest torque row the fuel rate is extended linearly in torque
 /// (the Willans line: at fixed speed, fuel rate is close to affine in brake
-/// torque), which gives no-load and idle fuel from the engine's own data;
-/// it is floored at zero. Above the top row the same linear extension
+/// torque) down to zero torque, which gives no-load and idle fuel from the
+/// engine's own data; between zero torque and the closed-throttle torque it
+/// falls linearly to nothing (fuel cut). Above the top row the same linear extension
 /// applies; outside the speed range the map is held at its edge. Both are
 /// beyond the data, and the look-up says so (`outside_map`).
 template <LookupPolicy Lookup = linear_interp>
@@ -85,7 +86,16 @@ class map_engine {
   }
 
   /// Fuel power at a crankshaft operating point (speed rad/s, brake torque N·m).
+  /// Below zero torque (the wheels drive the engine) fuel falls linearly
+  /// from its no-load value at 0 N·m to nothing at the closed-throttle
+  /// torque, so fuel is continuous down to the fuel cut.
   [[nodiscard]] engine_fuel fuel(double speed_rad_s, double torque_Nm) const noexcept {
+    if (torque_Nm < 0.0) {
+      const double t_ct = closed_(speed_rad_s).value;
+      if (torque_Nm <= t_ct) return {0.0, false, false};
+      const engine_fuel no_load = fuel(speed_rad_s, 0.0);
+      return {no_load.fuel_W * (torque_Nm - t_ct) / -t_ct, no_load.extrapolated, no_load.outside_map};
+    }
     const sample s = fuel_(torque_Nm, speed_rad_s);
     const bool below = torque_Nm < data_.torque_Nm[0];
     const bool speed_out = speed_rad_s < data_.speed_rad_s[0] || speed_rad_s > data_.speed_rad_s[data_.speed_rad_s.size() - 1];

@@ -51,6 +51,9 @@ struct step_events {
   bool battery_power_limited = false; ///< pack asked for more than it can deliver or accept
   double battery_shortfall_W = 0.0;
   bool soc_limited = false;           ///< the step would have left the SoC window
+  bool cvt_not_converged = false;     ///< the CVT loss iteration hit its cap
+  bool cvt_ratio_limited = false;     ///< the ratio policy wanted a ratio outside the CVT's range
+  bool cvt_map_outside = false;       ///< CVT look-up outside its map (held at the edge)
 };
 
 /// Limit counters of a run, named so reports and JSON list them all.
@@ -69,7 +72,10 @@ struct run_counters {
     (limit_counter, motor_map_outside),
     (limit_counter, motor_efficiency_clipped),
     (limit_counter, battery_power_limit),   ///< shortfall in W
-    (limit_counter, soc_limit)
+    (limit_counter, soc_limit),
+    (limit_counter, cvt_not_converged),
+    (limit_counter, cvt_ratio_limit),
+    (limit_counter, cvt_map_outside)
   );
 
   void record(const step_events& e, double dt_s) noexcept {
@@ -87,6 +93,9 @@ struct run_counters {
     if (e.motor_efficiency_clipped) motor_efficiency_clipped.hit(0.0, dt_s);
     if (e.battery_power_limited) battery_power_limit.hit(e.battery_shortfall_W, dt_s, e.battery_shortfall_W * dt_s);
     if (e.soc_limited) soc_limit.hit(0.0, dt_s);
+    if (e.cvt_not_converged) cvt_not_converged.hit(0.0, dt_s);
+    if (e.cvt_ratio_limited) cvt_ratio_limit.hit(0.0, dt_s);
+    if (e.cvt_map_outside) cvt_map_outside.hit(0.0, dt_s);
   }
 };
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <hevsim/components/battery.hpp>
+#include <hevsim/components/cvt.hpp>
 #include <hevsim/components/engine_data.hpp>
 #include <hevsim/components/map_motor.hpp>
 #include <hevsim/core/error.hpp>
@@ -173,6 +174,43 @@ using hevsim::detail::concat;
   m.max_voltage_V = number(j, path, "module_max_voltage_V");
   m.nominal_voltage_V = number(j, path, "module_nominal_voltage_V");
   return m;
+}
+
+/// Loads a CVT efficiency map (kind "cvt_efficiency_map"): pulley_ratio,
+/// input_torque_Nm, input_speed_rad_s, efficiency_by_ratio[ratio][torque][speed].
+/// A pulley-ratio axis given from high to low (as the ADVISOR file lists it)
+/// is reversed together with its tables, so that the axis increases; any
+/// other order is rejected.
+/// @throws data_error naming the file and field if one is missing, of the
+/// wrong type or shape, or the ratio axis is not monotonic.
+[[nodiscard]] inline cvt_map_data load_cvt_map(const std::string& path) {
+  using namespace detail;
+  const nlohmann::json j = read_json(path);
+  const auto& kind = field(j, path, "kind");
+  if (kind != "cvt_efficiency_map")
+    throw data_error(concat(path, ": field 'kind' must be \"cvt_efficiency_map\", is ", kind.dump()));
+  cvt_map_data d;
+  d.id = field(j, path, "id").get<std::string>();
+  Eigen::VectorXd ratio = vector(j, path, "pulley_ratio");
+  d.torque_Nm = vector(j, path, "input_torque_Nm");
+  d.speed_rad_s = vector(j, path, "input_speed_rad_s");
+  const auto& e = field(j, path, "efficiency_by_ratio");
+  const Eigen::Index nr = ratio.size(), nt = d.torque_Nm.size(), nw = d.speed_rad_s.size();
+  if (!e.is_array() || static_cast<Eigen::Index>(e.size()) != nr)
+    throw data_error(concat(path, ": field 'efficiency_by_ratio' must have ", nr, " ratio tables"));
+  bool decreasing = nr >= 2;
+  for (Eigen::Index r = 0; r + 1 < nr; ++r) decreasing = decreasing && ratio[r] > ratio[r + 1];
+  d.ratio.resize(nr);
+  d.efficiency.resize(nr * nt * nw);
+  for (Eigen::Index r = 0; r < nr; ++r) {
+    const Eigen::Index src = decreasing ? nr - 1 - r : r;
+    d.ratio[r] = ratio[src];
+    const nlohmann::json one = {{"t", e[static_cast<std::size_t>(src)]}};
+    const Eigen::MatrixXd m = matrix(one, path + " efficiency_by_ratio[" + std::to_string(src) + "]", "t", nt, nw);
+    for (Eigen::Index i = 0; i < nt; ++i)
+      for (Eigen::Index w = 0; w < nw; ++w) d.efficiency[(r * nt + i) * nw + w] = m(i, w);
+  }
+  return d;
 }
 
 }  // namespace hevsim::io

@@ -23,8 +23,10 @@
 #include <utility>
 
 #include <hevsim/components/cold_start.hpp>
+#include <hevsim/components/cvt.hpp>
 #include <hevsim/components/gearbox.hpp>
 #include <hevsim/components/map_engine.hpp>
+#include <hevsim/control/cvt_ratio.hpp>
 #include <hevsim/control/shift.hpp>
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/ledger.hpp>
@@ -39,7 +41,7 @@ struct conventional_point {
   BOOST_HANA_DEFINE_STRUCT(conventional_point,
     (double, accel_mps2),
     (double, wheel_W),          ///< road load at the wheels
-    (double, gear),
+    (double, gear),             ///< gear, or the CVT's belt ratio
     (double, gearbox_in_rad_s), ///< gearbox input-shaft speed
     (double, engine_rad_s),
     (double, engine_Nm),
@@ -62,7 +64,12 @@ struct conventional_output {
 struct conventional_state : gear_state {
   double engine_run_s = 0.0;     ///< engine running time since the start, s
   double previous_loss_W = 0.0;  ///< thesis rules: last step's transmission loss
+  cvt_state cvt{};               ///< ratio and its history, when the transmission is a CVT
 };
+
+/// What a conventional powertrain's transmission may be.
+template <class T>
+concept ConventionalTransmission = Gearbox<T> || std::same_as<T, pushbelt_cvt>;
 
 /// The thesis's conventional module, step by step as printed (§5.1).
 /// Emulates thesis-model.md §9 items 1, 5, 7, 10 (1609 m mile), 11, 12, 13:
@@ -87,7 +94,6 @@ struct thesis_conventional_rules {
     const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
     out.point.accel_mps2 = d.accel_mps2;
     out.point.wheel_W = d.wheel_W();
-    out.point.gear = static_cast<double>(s.gear);
     if (k == 0) return out;  // the printed loop starts at its second sample
     const std::size_t i = k + 1;  // the thesis's 1-based step index
     const bool in_soak = i >= soak_first && i <= soak_last;
@@ -98,20 +104,47 @@ struct thesis_conventional_rules {
     const double brakes = p_t < 0.0 ? -p_t : 0.0;
     p_t = std::max(p_t, 0.0);
 
-    // 2. Gear and transmission loss as a fraction of the output power.
+    // 2. Gear (or ratio) and transmission loss.
     const auto& gb = pt.gearbox();
-    double w_in = 0.0, eta_gear = 1.0, eta_fd = 0.95;
+    double w_in = 0.0, loss = 0.0, loss_fd = 0.0;
     std::size_t gear = 1;
-    if (d.wheel_speed < 0.01) {
-      gear = 1;  // at rest: first gear, no input speed, 0.95, no loss
+    double shown_ratio = 1.0;
+    if constexpr (Gearbox<typename PT::gearbox_type>) {
+      // Stepped: a fraction of the output power, (1 − η_gear·η_diff).
+      if (d.wheel_speed >= 0.01) {
+        gear = pt.shift().select(gb, pt.engine(), shift_query{s.gear, d.wheel_speed, p_t, 0.0, s.since_shift_s, k});
+        w_in = gb.input_speed(gear, d.wheel_speed);
+        const double eta_gear = gb.gear_efficiency(gear, w_in), eta_fd = gb.final_drive_efficiency;
+        loss = p_t * (1.0 - eta_gear * eta_fd);
+        loss_fd = p_t * (1.0 - eta_fd);
+      }  // at rest: first gear, no input speed, no loss
+      note_gear(s, gear, c.dt_s, out.events);
+      shown_ratio = static_cast<double>(gear);
     } else {
-      gear = pt.shift().select(gb, pt.engine(), shift_query{s.gear, d.wheel_speed, p_t, 0.0, s.since_shift_s, k});
-      w_in = gb.input_speed(gear, d.wheel_speed);
-      eta_gear = gb.gear_efficiency(gear, w_in);
-      eta_fd = gb.final_drive_efficiency;
+      // CVT (§4.4): loss from the map, 3 iterations from 150 W at the old
+      // ratio, the ratio rules, 3 more iterations continuing at the old ratio.
+      loss = 150.0;  // also the loss at rest, where the history does not advance
+      if (d.wheel_speed >= 0.01) {
+        auto& cs = s.cvt;
+        const bool rules_run = cs.moving_steps + 1 > pt.shift().hold_steps;
+        if (!rules_run) cs.ratio = gb.parameters().ratio_max;
+        const double r_old = cs.ratio;
+        const double w_old = gb.input_speed(r_old, d.wheel_speed);
+        auto iterate3 = [&] {
+          for (int it = 0; it < 3; ++it) {
+            const double t_in = (loss + p_t) / w_old;
+            out.events.cvt_map_outside = out.events.cvt_map_outside || gb.efficiency(r_old, t_in, w_old).outside;
+            loss = gb.loss_W(r_old, t_in, w_old);
+          }
+        };
+        if (rules_run) iterate3();
+        const double r_new = pt.shift().select(gb, cs, d.wheel_speed, (p_t + loss) / w_old);
+        iterate3();
+        cs.ratio = r_new;
+        w_in = gb.input_speed(r_new, d.wheel_speed);
+      }
+      shown_ratio = s.cvt.ratio;
     }
-    note_gear(s, gear, c.dt_s, out.events);
-    const double loss = d.wheel_speed < 0.01 ? 0.0 : p_t * (1.0 - eta_gear * eta_fd);
 
     // 3.–5. Idle floor, torque with last step's loss, nearest-cell efficiency.
     const double w_e = std::max(w_in, units::from_rpm(idle_rpm));
@@ -137,7 +170,7 @@ struct thesis_conventional_rules {
     out.events.fuel_free_output = p_f == 0.0 && p_e > 0.0;
     out.events.engine_on = p_f > 0.0;
     out.crank_W = p_e;
-    out.point.gear = static_cast<double>(gear);
+    out.point.gear = shown_ratio;
     out.point.gearbox_in_rad_s = w_in;
     out.point.engine_rad_s = w_e;
     out.point.engine_Nm = torque;
@@ -152,8 +185,8 @@ struct thesis_conventional_rules {
     f.sinks.rolling = d.rolling_W;
     f.sinks.brakes = brakes;
     f.sinks.engine_loss = p_f - p_e;
-    f.sinks.final_drive = p_t * (1.0 - eta_fd) * (d.wheel_speed < 0.01 ? 0.0 : 1.0);
-    f.sinks.gearbox = loss - f.sinks.final_drive;
+    f.sinks.final_drive = loss_fd;  // the CVT map includes its final drive
+    f.sinks.gearbox = loss - loss_fd;
     f.sinks.accessories = acc;
     f.stored.kinetic = d.inertia_W;
     f.stored.potential = d.grade_W;
@@ -182,31 +215,52 @@ struct physical_conventional_rules {
     double brakes = 0.0, unserved = 0.0, clutch = 0.0, loss_gb = 0.0, loss_fd = 0.0;
     double w_in = 0.0, w_e = 0.0, shaft_W = 0.0;  // shaft_W: what the crankshaft must deliver
     std::size_t gear = 1;
+    double shown_ratio = 1.0;
     bool moving = d.wheel_speed >= stopped_wheel_speed;
 
+    // Gear or ratio, and the wheel power back to the transmission input with
+    // the losses booked where they occur (both directions of flow).
+    using T = typename PT::gearbox_type;
+    double eta_g = 1.0, eta_fd = 1.0, ratio = 0.0;
     if (moving) {
-      gear = pt.shift().select(gb, eng, shift_query{s.gear, d.wheel_speed, p_w, acc, s.since_shift_s, k});
-      w_in = gb.input_speed(gear, d.wheel_speed);
+      if constexpr (Gearbox<T>) {
+        gear = pt.shift().select(gb, eng, shift_query{s.gear, d.wheel_speed, p_w, acc, s.since_shift_s, k});
+        w_in = gb.input_speed(gear, d.wheel_speed);
+        eta_g = gb.gear_efficiency(gear, w_in);
+        eta_fd = gb.final_drive_efficiency;
+      } else {
+        // The ratio policy sees the crankshaft power it must place; 0.9 is
+        // only its estimate of the CVT efficiency (the loss is solved below).
+        const auto choice = pt.shift().select(gb, d.wheel_speed, std::max(p_w, 0.0) / 0.9 + acc);
+        out.events.cvt_ratio_limited = choice.limited;
+        ratio = choice.ratio;
+        s.cvt.ratio = ratio;
+        w_in = gb.input_speed(ratio, d.wheel_speed);
+      }
     }
-    note_gear(s, gear, c.dt_s, out.events);
-    const double eta_g = moving ? gb.gear_efficiency(gear, w_in) : 1.0;
-    const double eta_fd = gb.final_drive_efficiency;
+    if constexpr (Gearbox<T>) {
+      note_gear(s, gear, c.dt_s, out.events);
+      shown_ratio = static_cast<double>(gear);
+    } else {
+      shown_ratio = s.cvt.ratio;
+    }
     const bool engaged = moving && w_in >= w_idle;  // below idle the clutch slips (drive) or opens (coast)
 
-    // Wheel power back to the gearbox input, losses booked where they occur.
     auto through_driveline = [&](double wheel_W) {
-      if (wheel_W >= 0.0) {
-        const double fd_in = wheel_W / eta_fd;
-        const double gb_in = fd_in / eta_g;
+      if constexpr (Gearbox<T>) {
+        const double fd_in = wheel_W >= 0.0 ? wheel_W / eta_fd : wheel_W * eta_fd;
+        const double gb_in = wheel_W >= 0.0 ? fd_in / eta_g : fd_in * eta_g;
         loss_fd = fd_in - wheel_W;
         loss_gb = gb_in - fd_in;
         return gb_in;
+      } else {
+        const cvt_flow f = gb.solve(ratio, d.wheel_speed, wheel_W);
+        out.events.cvt_not_converged = out.events.cvt_not_converged || !f.converged;
+        out.events.cvt_map_outside = out.events.cvt_map_outside || f.outside_map;
+        loss_fd = 0.0;  // the CVT map includes its final drive
+        loss_gb = f.loss_W;
+        return f.input_W;
       }
-      const double fd_in = wheel_W * eta_fd;  // negative: the wheels drive the gearbox
-      const double gb_in = fd_in * eta_g;
-      loss_fd = fd_in - wheel_W;
-      loss_gb = gb_in - fd_in;
-      return gb_in;
     };
 
     if (!key) {
@@ -236,7 +290,9 @@ struct physical_conventional_rules {
       const double absorb_max = -eng.closed_throttle_torque(w_e) * w_e + acc;
       double gb_in = through_driveline(p_w);
       if (-gb_in > absorb_max) {
-        const double wheel_limit = -absorb_max / (eta_fd * eta_g);
+        // Scale the wheel power back to what the engine absorbs (exact for a
+        // gearbox, whose losses are proportional; close for the CVT's map).
+        const double wheel_limit = p_w * absorb_max / -gb_in;
         brakes = wheel_limit - p_w;
         gb_in = through_driveline(wheel_limit);
       }
@@ -257,7 +313,7 @@ struct physical_conventional_rules {
     double p_f = 0.0;
     if (w_e > 0.0) {
       const engine_fuel ef = eng.fuel(w_e, torque);
-      p_f = torque <= eng.closed_throttle_torque(w_e) ? 0.0 : ef.fuel_W;
+      p_f = ef.fuel_W;  // zero at or below the closed-throttle torque (fuel cut)
       out.events.engine_map_extrapolated = ef.extrapolated && torque > 0.0;
       out.events.engine_map_clamped = ef.outside_map;
       if (c.cold_start) p_f *= pt.cold_start().factor(s.engine_run_s);
@@ -270,7 +326,7 @@ struct physical_conventional_rules {
     auto& p = out.point;
     p.accel_mps2 = d.accel_mps2;
     p.wheel_W = p_w;
-    p.gear = static_cast<double>(gear);
+    p.gear = shown_ratio;
     p.gearbox_in_rad_s = w_in;
     p.engine_rad_s = w_e;
     p.engine_Nm = torque;
@@ -296,10 +352,11 @@ struct physical_conventional_rules {
   }
 };
 
-/// A conventional vehicle as a type: engine model, gearbox, shift schedule,
+/// A conventional vehicle as a type: engine model, transmission (stepped
+/// gearbox or CVT), shift schedule or ratio policy,
 /// rule set, cold-start model and acceleration scheme are all policies.
-template <class Engine, Gearbox G, class Shift, class Rules, ColdStartModel ColdStart = linear_cold_start,
-          AccelerationScheme Accel = five_point_acceleration>
+template <class Engine, ConventionalTransmission G, class Shift, class Rules,
+          ColdStartModel ColdStart = linear_cold_start, AccelerationScheme Accel = five_point_acceleration>
 class conventional {
  public:
   using engine_type = Engine;
@@ -321,7 +378,7 @@ class conventional {
   conventional(params p, Engine engine, G gearbox)
       : p_(std::move(p)), engine_(std::move(engine)), gearbox_(gearbox) {
     p_.body.validate();
-    gearbox_.validate(units::to_rpm(engine_.max_speed()));
+    if constexpr (Gearbox<G>) gearbox_.validate(units::to_rpm(engine_.max_speed()));
     if (!(p_.accessory_W >= 0.0) || !std::isfinite(p_.accessory_W))
       throw data_error(detail::concat("conventional '", p_.vehicle_id, "': accessory_W must be >= 0, is ",
                                       p_.accessory_W));

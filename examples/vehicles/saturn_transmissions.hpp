@@ -1,0 +1,72 @@
+#pragma once
+// One thesis car, the 1996 Saturn SL (1300 kg, Cd 0.29, A 1.9 m², μ 0.0075,
+// Saturn 1.9 L DOHC map), with three transmissions side by side: the
+// thesis's 5-speed manual, its 4-speed automatic, and a push-belt CVT (the
+// thesis's final drive 3.84, input gear 1.48, belt ratio 0.46–2.6; loss
+// from the Subaru Justy ECVT efficiency map, whose efficiency includes its
+// final drive). Thesis variants use the thesis's rules for each; default
+// variants use the hysteresis schedule (stepped) and the engine's
+// best-efficiency line (CVT).
+#include "common/report.hpp"
+#include "vehicles/thesis_conventional.hpp"
+
+namespace vehicles {
+
+using namespace hevsim;
+
+inline report::vehicle_report run_saturn_transmissions() {
+  report::vehicle_report out{"saturn_sl_1996", "1996 Saturn SL: manual, automatic and CVT", "mpge",
+                             {{"ftp75", "FUDS (FTP + soak)", 28.0, 31.4},
+                              {"hwfet", "HWFET", 37.0, 37.9},
+                              {"us06", "US06", std::nullopt, 31.5},
+                              {"steady_45mph", "45 mph", std::nullopt, std::nullopt},
+                              {"steady_70mph", "70 mph", std::nullopt, std::nullopt}}};
+  const auto spec = thesis_conventional_vehicles()[2];
+  const engine_map_data data = io::load_engine_map(report::data(std::string("maps/") + spec.engine_map));
+  const double idle = 800.0 * units::rpm;
+  const double torque_ref = data.torque_Nm.maxCoeff();
+  const auto cycles = thesis_cycles();
+  const map_engine<nearest_cell> thesis_engine(data, {idle});
+  const map_engine<linear_interp> engine(data, {idle});
+  hysteresis_shift gears;
+  gears.overspeed_rpm = units::to_rpm(engine.max_speed());
+
+  auto run = [&](const auto& pt, const std::string& variant) {
+    for (const auto& c : cycles) report::run_into(out, pt, c, variant);
+  };
+  using manual_t = conventional<map_engine<nearest_cell>, manual_gearbox_5, thesis_shift, thesis_conventional_rules>;
+  using manual_d = conventional<map_engine<linear_interp>, manual_gearbox_5, hysteresis_shift, physical_conventional_rules>;
+  using auto_t = conventional<map_engine<nearest_cell>, automatic_gearbox_4, thesis_shift, thesis_conventional_rules>;
+  using auto_d =
+      conventional<map_engine<linear_interp>, automatic_gearbox_4, hysteresis_shift, physical_conventional_rules>;
+  using cvt_t = conventional<map_engine<nearest_cell>, pushbelt_cvt, thesis_cvt_ratio, thesis_conventional_rules>;
+  using cvt_d = conventional<map_engine<linear_interp>, pushbelt_cvt, best_efficiency_ratio, physical_conventional_rules>;
+
+  run(manual_t({spec.id, spec.body, 500.0, thesis_shift_for(box::manual5, torque_ref), {}, {}}, thesis_engine,
+               thesis_manual_gearbox()),
+      "thesis manual");
+  run(manual_d({spec.id, spec.body, 500.0, gears, {}, {}}, engine, thesis_manual_gearbox()), "default manual");
+  run(auto_t({spec.id, spec.body, 500.0, thesis_shift_for(box::automatic4, torque_ref), {}, {}}, thesis_engine,
+             thesis_automatic_gearbox()),
+      "thesis automatic");
+  run(auto_d({spec.id, spec.body, 500.0, gears, {}, {}}, engine, thesis_automatic_gearbox()), "default automatic");
+
+  const pushbelt_cvt cvt(io::load_cvt_map(report::data("maps/advisor_tx_cvt50_subaru_justy_ecvt.json")), {});
+  thesis_cvt_ratio thesis_ratio;
+  thesis_ratio.torque_ref_Nm = torque_ref;
+  run(cvt_t({spec.id, spec.body, 500.0, thesis_ratio, {}, {}}, thesis_engine, cvt), "thesis CVT");
+  run(cvt_d({spec.id, spec.body, 500.0, best_efficiency_ratio(engine), {}, {}}, engine, cvt), "default CVT");
+  return out;
+}
+
+inline const report::table_columns saturn_transmission_columns{
+    {{"thesis manual", "thesis manual"},
+     {"default manual", "default manual"},
+     {"thesis automatic", "thesis automatic"},
+     {"default automatic", "default automatic"},
+     {"thesis CVT", "thesis CVT"},
+     {"default CVT", "default CVT"}},
+    "thesis manual",
+    "default manual"};
+
+}  // namespace vehicles

@@ -1,0 +1,125 @@
+#pragma once
+/// @file
+/// Ratio control for a CVT: the thesis's rule set (§4.4) and a policy that
+/// puts the engine on its best-efficiency line for the demanded power.
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <hevsim/components/cvt.hpp>
+#include <hevsim/core/table.hpp>
+#include <hevsim/core/units.hpp>
+
+namespace hevsim {
+
+/// The thesis's CVT ratio rules, first match wins, all with the old ratio:
+/// lugging (< lug_rpm) and ratio below the maximum → up; over-speed → down;
+/// input torque above k·torque_ref and ratio below the maximum → up; ratio
+/// below the minimum → up; else down (towards low speed, high load). The
+/// step is 0.05, doubled after two consecutive decreases and doubled again
+/// after four; the first five moving steps hold the maximum ratio. The
+/// ratio is not clamped (it can fall below the minimum for a step).
+struct thesis_cvt_ratio {
+  double lug_rpm = 800.0;
+  double overspeed_rpm = 5000.0;
+  double k_torque = 0.8;
+  double torque_ref_Nm = 0.0;  ///< largest torque-axis value of the engine map
+  double step = 0.05;
+  std::size_t hold_steps = 5;
+
+  /// The next ratio from the old one (`s.ratio`) and the input torque at the
+  /// old ratio; advances the history.
+  [[nodiscard]] double select(const pushbelt_cvt& cvt, cvt_state& s, double wheel_speed,
+                              double input_torque_Nm) const noexcept {
+    const auto& p = cvt.parameters();
+    const std::size_t n = s.moving_steps + 1;  // the printed history length
+    double next = p.ratio_max;
+    if (n > hold_steps) {
+      double inc = step;
+      const auto& h = s.history;  // h[0] = previous ratio, h[1] the one before, ...
+      if (s.ratio < h[0] && h[0] < h[1]) {
+        inc *= 2.0;
+        if (h[1] < h[2] && h[2] < h[3]) inc *= 2.0;
+      }
+      const double rpm = units::to_rpm(cvt.input_speed(s.ratio, wheel_speed));
+      const bool below_max = s.ratio < p.ratio_max;
+      if (rpm < lug_rpm && below_max) next = s.ratio + inc;
+      else if (rpm > overspeed_rpm) next = s.ratio - inc;
+      else if (input_torque_Nm > k_torque * torque_ref_Nm && below_max) next = s.ratio + inc;
+      else if (s.ratio < p.ratio_min) next = s.ratio + inc;
+      else next = s.ratio - inc;
+    } else {
+      s.ratio = p.ratio_max;
+    }
+    for (std::size_t k = s.history.size() - 1; k > 0; --k) s.history[k] = s.history[k - 1];
+    s.history[0] = s.ratio;
+    ++s.moving_steps;
+    return next;
+  }
+};
+
+/// Best-efficiency line: for each crankshaft power, the engine speed that
+/// burns the least fuel within full load (searched on a fine speed grid at
+/// construction); the ratio that puts the engine there, within the CVT's
+/// limits (a limit that binds is reported).
+class best_efficiency_ratio {
+ public:
+  best_efficiency_ratio() = default;
+
+  /// @param powers_W crankshaft powers at which to tabulate the line (increasing, > 0)
+  template <class Engine>
+  best_efficiency_ratio(const Engine& engine, int points = 60, int speed_steps = 200) {
+    const double w_lo = engine.idle_speed(), w_hi = engine.max_speed();
+    double p_max = 0.0;
+    for (int j = 0; j <= speed_steps; ++j) {
+      const double w = w_lo + (w_hi - w_lo) * j / speed_steps;
+      p_max = std::max(p_max, engine.max_torque(w) * w);
+    }
+    Eigen::VectorXd pw(points), speed(points);
+    for (int i = 0; i < points; ++i) {
+      const double p = p_max * (i + 1) / points;
+      double best_w = w_hi, best_fuel = std::numeric_limits<double>::infinity();
+      for (int j = 0; j <= speed_steps; ++j) {
+        const double w = w_lo + (w_hi - w_lo) * j / speed_steps;
+        const double t = p / w;
+        if (t > engine.max_torque(w)) continue;
+        const double f = engine.fuel(w, t).fuel_W;
+        if (f < best_fuel) {
+          best_fuel = f;
+          best_w = w;
+        }
+      }
+      pw[i] = p;
+      speed[i] = best_w;
+    }
+    line_ = table1d<linear_interp>("best_efficiency_line", axis("power_W", pw), speed);
+    idle_ = w_lo;
+  }
+
+  /// Engine speed on the line for a crankshaft power, rad/s (idle below the first point).
+  [[nodiscard]] double speed_for(double power_W) const noexcept {
+    return power_W <= line_.x().front() ? std::max(idle_, line_(line_.x().front()).value) : line_(power_W).value;
+  }
+
+  struct choice {
+    double ratio;
+    bool limited;  ///< the ratio limits kept the engine off the line
+  };
+  /// Ratio for a wheel speed and a crankshaft power demand.
+  [[nodiscard]] choice select(const pushbelt_cvt& cvt, double wheel_speed, double power_W) const noexcept {
+    const auto& p = cvt.parameters();
+    const double w_target = power_W > 0.0 ? speed_for(power_W) : idle_;
+    const double r = w_target / cvt.input_speed(1.0, wheel_speed);
+    const double rc = std::clamp(r, p.ratio_min, p.ratio_max);
+    return {rc, rc != r};
+  }
+  [[nodiscard]] const table1d<linear_interp>& line() const noexcept { return line_; }
+
+ private:
+  table1d<linear_interp> line_;
+  double idle_ = 0.0;
+};
+
+}  // namespace hevsim

@@ -6,6 +6,7 @@
 //   validation_report --check     run everything, check every balance, write nothing
 #include "vehicles/thesis_conventional.hpp"
 #include "vehicles/saturn_transmissions.hpp"
+#include "vehicles/toyota_prius_1997.hpp"
 #include "vehicles/wvu_futurecar_1997.hpp"
 #include "vehicles/wvu_futurecar_1998.hpp"
 
@@ -118,6 +119,19 @@ until 60 %.
 
 )";
 
+const char* prius_note = R"(Two cars. The thesis configuration (Saturn map scaled to 1.5 L, the SR218N
+motor map with its torque axis divided by 3, the thesis's alternator as MG1,
+50/100 teeth, final drive 2.15, thesis pack, the PARSER control law with the
+motor's electrical power corrected in both quadrants) keeps the two defects
+of the printed module that create energy (the differential efficiency
+dividing the demand in both directions, the generator efficiency applied
+when it motors); the energy they create is booked as negative losses, so the
+balance still closes, and is shown in the ranges table. The measured car is
+the Japanese Prius from its ADVISOR parts with the engine on its
+best-efficiency line. The Japan 10-15 "actual" is Toyota's claim (65.4).
+
+)";
+
 const char* cvt_note = R"(The thesis's CVT table is unpublished; the loss map here is the Subaru
 Justy ECVT's (a push-belt unit; its efficiency includes the final drive, so
 no separate differential loss is booked). The thesis CVT variant follows the
@@ -155,6 +169,9 @@ int main(int argc, char** argv) {
     all.push_back(vehicles::run_futurecar_1997_ev());
     all.push_back(vehicles::run_futurecar_1998());
     all.push_back(vehicles::run_futurecar_1998_ev());
+    const std::size_t n_prius = all.size();
+    all.push_back(vehicles::run_prius_1997());
+    all.push_back(vehicles::run_prius_1997_measured());
     const std::size_t n_hybrid_end = all.size();
     all.push_back(vehicles::run_saturn_transmissions());
 
@@ -167,10 +184,15 @@ int main(int argc, char** argv) {
       if (k == n_conventional) md << "## Series hybrid (thesis §4.2)\n\n" << futurecar_note;
       if (k == n_conventional + 2) md << "## Parallel hybrid (thesis §4.3)\n\n" << futurecar98_note;
       if (k == n_hybrid_end) md << "## Transmissions: manual, automatic and push-belt CVT (thesis §4.4)\n\n" << cvt_note;
+      if (k == n_prius) md << "## Power split: the 1997 Toyota Prius (thesis §4.4)\n\n" << prius_note;
       if (k < n_conventional) report::print_table(md, v);
       else if (k >= n_hybrid_end) report::print_table(md, v, vehicles::saturn_transmission_columns);
+      else if (k == n_prius) report::print_table(md, v, vehicles::prius_columns);
+      else if (k == n_prius + 1) report::print_table(md, v, vehicles::prius_measured_columns);
       else report::print_table(md, v, v.quantity == "Wh/mi" ? vehicles::ev_columns : vehicles::futurecar_columns);
-      if (!v.derived_records.empty()) vehicles::print_soc_corrections(md, v);
+      if (!v.derived_records.empty()) report::print_soc_corrections(md, v);
+      if (k == n_prius) vehicles::print_prius_ranges(md, v, 6000, 5500, 7500);
+      if (k == n_prius + 1) vehicles::print_prius_ranges(md, v, 4000, 5500, 6000);
       md << "Runs, limits and balance:\n\n";
       report::print_limits(md, v);
     }

@@ -8,6 +8,6 @@ int main(int argc, char** argv) {
       argc, argv, [] { return std::vector{vehicles::run_futurecar_1997(), vehicles::run_futurecar_1997_ev()}; },
       [](std::ostream& os, const report::vehicle_report& v) {
         report::print_table(os, v, v.quantity == "Wh/mi" ? vehicles::ev_columns : vehicles::futurecar_columns);
-        if (!v.derived_records.empty()) vehicles::print_soc_corrections(os, v);
+        if (!v.derived_records.empty()) report::print_soc_corrections(os, v);
       });
 }

@@ -229,6 +229,37 @@ void run_hybrid_variant(vehicle_report& out, const PT& car, const std::vector<he
   }
 }
 
+/// How each SoC correction went: the two linear runs' ΔSoC, the zero-ΔSoC
+/// iterations and final net energy change ratio (SAE J1711 accepts < 1 %).
+inline void print_soc_corrections(std::ostream& os, const vehicle_report& v) {
+  os << "SoC corrections:\n\n| cycle | variant | linear: ΔSoC of the two runs | linear mpge | interpolated | "
+        "zero-ΔSoC: start SoC | iterations | final ΔE/E_fuel | converged | mpge |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::map<std::pair<std::string, std::string>, const nlohmann::json*> lin, zero;
+  for (const auto& r : v.derived_records) {
+    const std::string variant = r["variant"];
+    if (r["method"] == "zero-delta SoC iteration") zero[{r["cycle"], variant.substr(0, variant.size() - std::string(" zero-ΔSoC").size())}] = &r;
+    else lin[{r["cycle"], variant.substr(0, variant.size() - std::string(" corrected").size())}] = &r;
+  }
+  for (const auto& [key, z] : zero) {
+    const auto it = lin.find(key);
+    os << "| " << key.first << " | " << key.second << " | ";
+    if (it != lin.end()) {
+      const auto& l = *it->second;
+      os << fmt(l["delta_soc_runs"][0].get<double>(), 3) << ", " << fmt(l["delta_soc_runs"][1].get<double>(), 3)
+         << " | " << fmt(l["mpge"].get<double>()) << " | " << (l["interpolated"].get<bool>() ? "yes" : "no") << " | ";
+    } else {
+      os << "– | – | – | ";
+    }
+    const auto& zz = *z;
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%+.2f %%", 100.0 * zz["net_energy_change_ratio"].get<double>());
+    os << fmt(zz["initial_soc"].get<double>(), 3) << " | " << zz["iterations"].get<int>() << " | " << ratio
+       << " | " << (zz["converged"].get<bool>() ? "yes" : "no") << " | "
+       << (zz["mpge"].is_number() ? fmt(zz["mpge"].get<double>()) : std::string("–")) << " |\n";
+  }
+  os << "\n";
+}
+
 /// One machine-readable record per run.
 inline nlohmann::json to_json(const hevsim::run_result& r, const hevsim::summary_recorder* ranges = nullptr) {
   nlohmann::json j;

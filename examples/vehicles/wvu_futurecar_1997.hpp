@@ -93,37 +93,6 @@ inline report::vehicle_report run_futurecar_1997_ev() {
   return out;
 }
 
-/// How each SoC correction went: the two linear runs' ΔSoC, the zero-ΔSoC
-/// iterations and final net energy change ratio (SAE J1711 accepts < 1 %).
-inline void print_soc_corrections(std::ostream& os, const report::vehicle_report& v) {
-  os << "SoC corrections:\n\n| cycle | variant | linear: ΔSoC of the two runs | linear mpge | interpolated | "
-        "zero-ΔSoC: start SoC | iterations | final ΔE/E_fuel | converged | mpge |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  std::map<std::pair<std::string, std::string>, const nlohmann::json*> lin, zero;
-  for (const auto& r : v.derived_records) {
-    const std::string variant = r["variant"];
-    if (r["method"] == "zero-delta SoC iteration") zero[{r["cycle"], variant.substr(0, variant.size() - std::string(" zero-ΔSoC").size())}] = &r;
-    else lin[{r["cycle"], variant.substr(0, variant.size() - std::string(" corrected").size())}] = &r;
-  }
-  for (const auto& [key, z] : zero) {
-    const auto it = lin.find(key);
-    os << "| " << key.first << " | " << key.second << " | ";
-    if (it != lin.end()) {
-      const auto& l = *it->second;
-      os << report::fmt(l["delta_soc_runs"][0].get<double>(), 3) << ", " << report::fmt(l["delta_soc_runs"][1].get<double>(), 3)
-         << " | " << report::fmt(l["mpge"].get<double>()) << " | " << (l["interpolated"].get<bool>() ? "yes" : "no") << " | ";
-    } else {
-      os << "– | – | – | ";
-    }
-    const auto& zz = *z;
-    char ratio[32];
-    std::snprintf(ratio, sizeof ratio, "%+.2f %%", 100.0 * zz["net_energy_change_ratio"].get<double>());
-    os << report::fmt(zz["initial_soc"].get<double>(), 3) << " | " << zz["iterations"].get<int>() << " | " << ratio
-       << " | " << (zz["converged"].get<bool>() ? "yes" : "no") << " | "
-       << (zz["mpge"].is_number() ? report::fmt(zz["mpge"].get<double>()) : std::string("–")) << " |\n";
-  }
-  os << "\n";
-}
-
 inline const report::table_columns futurecar_columns{
     {{"hevsim thesis", "thesis"},
      {"hevsim thesis, SoC-corrected", "thesis corrected"},

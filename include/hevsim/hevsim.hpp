@@ -22,6 +22,7 @@
 #include <hevsim/components/gearbox.hpp>
 #include <hevsim/components/map_engine.hpp>
 #include <hevsim/components/map_motor.hpp>
+#include <hevsim/components/planetary.hpp>
 #include <hevsim/components/thesis_lookup.hpp>
 
 #include <hevsim/control/cvt_ratio.hpp>
@@ -32,6 +33,7 @@
 #include <hevsim/powertrains/conventional.hpp>
 #include <hevsim/powertrains/electric.hpp>
 #include <hevsim/powertrains/parallel.hpp>
+#include <hevsim/powertrains/power_split.hpp>
 #include <hevsim/powertrains/series.hpp>
 
 #include <hevsim/io/csv.hpp>

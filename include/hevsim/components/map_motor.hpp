@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <hevsim/components/thesis_lookup.hpp>
 #include <hevsim/core/error.hpp>
@@ -29,6 +30,7 @@ struct motor_map_data {
   Eigen::VectorXd max_torque_Nm;            ///< continuous motoring envelope, N·m (> 0)
   Eigen::VectorXd max_regen_torque_Nm;      ///< generating envelope, N·m (< 0)
   double overtorque_factor = 1.0;           ///< intermittent / continuous, >= 1
+  std::vector<std::string> assumptions;     ///< what the loader filled in, in words
 };
 
 /// Scales a machine's torque by k (the thesis divides the SR218 map's torque

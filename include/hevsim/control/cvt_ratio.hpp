@@ -60,17 +60,15 @@ struct thesis_cvt_ratio {
   }
 };
 
-/// Best-efficiency line: for each crankshaft power, the engine speed that
-/// burns the least fuel within full load (searched on a fine speed grid at
-/// construction); the ratio that puts the engine there, within the CVT's
-/// limits (a limit that binds is reported).
-class best_efficiency_ratio {
+/// An engine's best-efficiency line: for each crankshaft power, the speed
+/// that burns the least fuel within full load, found on a fine speed grid
+/// between idle and the map's top speed at construction.
+class best_efficiency_line {
  public:
-  best_efficiency_ratio() = default;
+  best_efficiency_line() = default;
 
-  /// @param powers_W crankshaft powers at which to tabulate the line (increasing, > 0)
   template <class Engine>
-  best_efficiency_ratio(const Engine& engine, int points = 60, int speed_steps = 200) {
+  explicit best_efficiency_line(const Engine& engine, int points = 60, int speed_steps = 200) {
     const double w_lo = engine.idle_speed(), w_hi = engine.max_speed();
     double p_max = 0.0;
     for (int j = 0; j <= speed_steps; ++j) {
@@ -96,12 +94,31 @@ class best_efficiency_ratio {
     }
     line_ = table1d<linear_interp>("best_efficiency_line", axis("power_W", pw), speed);
     idle_ = w_lo;
+    p_max_ = p_max;
   }
 
-  /// Engine speed on the line for a crankshaft power, rad/s (idle below the first point).
+  /// Engine speed on the line for a crankshaft power, rad/s (never below idle).
   [[nodiscard]] double speed_for(double power_W) const noexcept {
-    return power_W <= line_.x().front() ? std::max(idle_, line_(line_.x().front()).value) : line_(power_W).value;
+    if (power_W <= line_.x().front()) return std::max(idle_, line_(line_.x().front()).value);
+    return std::max(idle_, line_(power_W).value);
   }
+  [[nodiscard]] double max_power_W() const noexcept { return p_max_; }
+  [[nodiscard]] double idle_speed() const noexcept { return idle_; }
+  [[nodiscard]] const table1d<linear_interp>& table() const noexcept { return line_; }
+
+ private:
+  table1d<linear_interp> line_;
+  double idle_ = 0.0, p_max_ = 0.0;
+};
+
+/// CVT ratio policy: the ratio that puts the engine on its best-efficiency
+/// line for the demanded crankshaft power, within the CVT's ratio range (a
+/// limit that binds is reported).
+class best_efficiency_ratio {
+ public:
+  best_efficiency_ratio() = default;
+  template <class Engine>
+  explicit best_efficiency_ratio(const Engine& engine) : line_(engine) {}
 
   struct choice {
     double ratio;
@@ -110,16 +127,15 @@ class best_efficiency_ratio {
   /// Ratio for a wheel speed and a crankshaft power demand.
   [[nodiscard]] choice select(const pushbelt_cvt& cvt, double wheel_speed, double power_W) const noexcept {
     const auto& p = cvt.parameters();
-    const double w_target = power_W > 0.0 ? speed_for(power_W) : idle_;
+    const double w_target = power_W > 0.0 ? line_.speed_for(power_W) : line_.idle_speed();
     const double r = w_target / cvt.input_speed(1.0, wheel_speed);
     const double rc = std::clamp(r, p.ratio_min, p.ratio_max);
     return {rc, rc != r};
   }
-  [[nodiscard]] const table1d<linear_interp>& line() const noexcept { return line_; }
+  [[nodiscard]] const best_efficiency_line& line() const noexcept { return line_; }
 
  private:
-  table1d<linear_interp> line_;
-  double idle_ = 0.0;
+  best_efficiency_line line_;
 };
 
 }  // namespace hevsim

@@ -54,6 +54,10 @@ struct step_events {
   bool cvt_not_converged = false;     ///< the CVT loss iteration hit its cap
   bool cvt_ratio_limited = false;     ///< the ratio policy wanted a ratio outside the CVT's range
   bool cvt_map_outside = false;       ///< CVT look-up outside its map (held at the edge)
+  bool engine_speed_violation = false;  ///< engine outside its speed range
+  bool mg1_speed_violation = false;     ///< generator (MG1) beyond its speed limit
+  bool mg2_speed_violation = false;     ///< motor (MG2) beyond its speed limit
+  double energy_created_W = 0.0;        ///< thesis defects that create energy (booked as negative losses)
 };
 
 /// Limit counters of a run, named so reports and JSON list them all.
@@ -75,7 +79,11 @@ struct run_counters {
     (limit_counter, soc_limit),
     (limit_counter, cvt_not_converged),
     (limit_counter, cvt_ratio_limit),
-    (limit_counter, cvt_map_outside)
+    (limit_counter, cvt_map_outside),
+    (limit_counter, engine_speed_violation),
+    (limit_counter, mg1_speed_violation),
+    (limit_counter, mg2_speed_violation),
+    (limit_counter, energy_created)        ///< W created by a thesis defect; energy in J
   );
 
   void record(const step_events& e, double dt_s) noexcept {
@@ -96,6 +104,10 @@ struct run_counters {
     if (e.cvt_not_converged) cvt_not_converged.hit(0.0, dt_s);
     if (e.cvt_ratio_limited) cvt_ratio_limit.hit(0.0, dt_s);
     if (e.cvt_map_outside) cvt_map_outside.hit(0.0, dt_s);
+    if (e.engine_speed_violation) engine_speed_violation.hit(0.0, dt_s);
+    if (e.mg1_speed_violation) mg1_speed_violation.hit(0.0, dt_s);
+    if (e.mg2_speed_violation) mg2_speed_violation.hit(0.0, dt_s);
+    if (e.energy_created_W > 0.0) energy_created.hit(e.energy_created_W, dt_s, e.energy_created_W * dt_s);
   }
 };
 

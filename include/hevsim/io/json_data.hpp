@@ -137,7 +137,14 @@ using hevsim::detail::concat;
     d.electrical_input_W = matrix(j, path, "electrical_input_power_W", d.torque_Nm.size(), d.speed_rad_s.size());
   d.curve_speed_rad_s = vector(j, path, "max_torque_speed_rad_s");
   d.max_torque_Nm = vector(j, path, "max_torque_Nm");
-  d.max_regen_torque_Nm = vector(j, path, "max_regen_torque_Nm");
+  // A file without a generating envelope (null) gets the motoring one
+  // mirrored; that is an assumption, and the loader says so by name.
+  if (j.contains("max_regen_torque_Nm") && j["max_regen_torque_Nm"].is_null()) {
+    d.max_regen_torque_Nm = -d.max_torque_Nm;
+    d.assumptions.push_back("max_regen_torque_Nm is null: mirrored max_torque_Nm");
+  } else {
+    d.max_regen_torque_Nm = vector(j, path, "max_regen_torque_Nm");
+  }
   if (d.max_torque_Nm.size() != d.curve_speed_rad_s.size() || d.max_regen_torque_Nm.size() != d.curve_speed_rad_s.size())
     throw data_error(concat(path, ": max_torque_Nm and max_regen_torque_Nm must match max_torque_speed_rad_s (",
                             d.curve_speed_rad_s.size(), " points)"));

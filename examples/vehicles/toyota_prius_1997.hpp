@@ -1,0 +1,134 @@
+#pragma once
+// The 1997 Toyota Prius, a power-split hybrid (thesis §4.4), two ways.
+//
+// toyota_prius_1997 (the thesis configuration): 1200 kg, Cd 0.30, A 1.9 m²,
+// μ 0.0055; Saturn 1.9 L DOHC map scaled to 1.5 L on the carrier; the UQM
+// SR218N map with its torque axis divided by 3 as MG2 on the ring; the
+// thesis's alternator (0.90 × coupling 0.98) as MG1 on the sun; planetary
+// Ns 50 / Np 25 / Nr 100; final drive 2.15, differential 0.95; thesis pack
+// 324 V, 13 Ah, 0.28 Ω; start at 70 % SoC; thesis PARSER control.
+//
+// toyota_prius_1997_measured: the Japanese Prius from its measured parts
+// (ADVISOR): Prius 1.5 L Atkinson engine (idle 1200 rpm, 4000 rpm top), MG1
+// and MG2 maps, 40 Panasonic NiMH modules (288 V), planetary 30/78 teeth,
+// final drive 3.93 (ADVISOR books no final-drive loss), wheel radius 0.287 m,
+// test mass 1368 kg, Cd 0.30, A 1.746 m², Crr 0.009, 700 W electrical
+// accessories, MG1 ±5500 rpm; the engine on its best-efficiency line, SoC
+// target 0.6 (window 0.45–0.75), electric launch below 12.5 mph. MG1's file
+// carries an "electrical input power" table equal to its mechanical power
+// (no losses), so MG1 uses its efficiency table instead.
+#include "common/report.hpp"
+#include "vehicles/thesis_conventional.hpp"
+
+namespace vehicles {
+
+using namespace hevsim;
+
+inline std::vector<drive_cycle> prius_cycles() {
+  return {report::ftp_with_soak(), report::cycle("hwfet"), report::cycle("us06"), report::cycle("jp1015"),
+          report::steady_mph(45), report::steady_mph(70)};
+}
+
+inline std::vector<report::published> prius_rows() {
+  return {{"ftp75", "FUDS (FTP + soak)", std::nullopt, 56.4}, {"hwfet", "HWFET", std::nullopt, 63.5},
+          {"us06", "US06", std::nullopt, 55.4},           {"jp1015", "Japan 10-15", 65.4, 79.8},
+          {"steady_45mph", "45 mph", std::nullopt, 77.2},  {"steady_70mph", "70 mph", std::nullopt, 51.3}};
+}
+
+inline report::vehicle_report run_prius_1997() {
+  report::vehicle_report out{"toyota_prius_1997", "1997 Toyota Prius, thesis configuration", "mpge", prius_rows()};
+  const auto engine_data =
+      scale_displacement(io::load_engine_map(report::data("maps/advisor_fc_si95_saturn_1p9_dohc.json")), 1.5);
+  const map_motor mg2(scale_torque(io::load_motor_map(report::data("maps/advisor_mc_pm32ev_uqm_sr218n.json")), 1.0 / 3.0));
+  const fixed_efficiency_generator alternator{0.90, 0.98, 1.0};  // the rectifier value is not used (§5.4)
+  power_split_common common;
+  common.planetary = {50, 100, 1.0};
+  common.final_drive_ratio = 2.15;
+  common.initial_soc = 0.70;
+  common.engine_max_speed_rad_s = engine_data.speed_rad_s.maxCoeff();
+  using car = power_split<map_engine<nearest_cell>, fixed_efficiency_generator, thesis_battery, rules_own_control,
+                          thesis_power_split_rules>;
+  const car t({out.id, thesis_body(1200, 0.30, 1.9, 0.0055), 500.0, common, {}, {}, {}},
+              map_engine<nearest_cell>(engine_data, {800.0 * units::rpm}), alternator, mg2,
+              thesis_battery({324.0, 13.0, 0.28}));
+  // The PARSER charge term pulls the SoC towards 70 %: runs from 55 % and
+  // 85 % end on either side of no change.
+  report::run_hybrid_variant(out, t, prius_cycles(), "thesis", 0.55, 0.85);
+  return out;
+}
+
+inline report::vehicle_report run_prius_1997_measured() {
+  report::vehicle_report out{"toyota_prius_1997_measured", "1997 Toyota Prius (Japan), measured parts", "mpge",
+                             prius_rows()};
+  const engine_map_data engine_data = io::load_engine_map(report::data("maps/advisor_fc_prius_jpn_1p5.json"));
+  const map_engine<linear_interp> engine(engine_data, {*engine_data.idle_speed_rad_s});
+  motor_map_data mg1_data = io::load_motor_map(report::data("maps/advisor_gc_prius_jpn_mg1.json"));
+  mg1_data.electrical_input_W.reset();  // lossless in the file: use the efficiency table
+  const map_motor mg1(mg1_data);
+  const map_motor mg2(io::load_motor_map(report::data("maps/advisor_mc_prius_jpn_mg2.json")));
+  const rint_battery pack(io::load_battery_module(report::data("batteries/advisor_ess_nimh6_prius_insight.json")),
+                          {40, 1, 25.0});
+  vehicle_body body;
+  body.mass_kg = 1368;
+  body.drag_coefficient = 0.30;
+  body.frontal_area_m2 = 1.746;
+  body.rolling_coefficient = 0.009;
+  body.wheel_radius_m = 0.287;
+  power_split_common common;
+  common.planetary = {30, 78, 1.0};
+  common.final_drive_ratio = 3.93;
+  common.final_drive_efficiency = 1.0;
+  common.initial_soc = 0.6;
+  common.engine_max_speed_rad_s = 4000.0 * units::rpm;
+  common.mg1_max_speed_rad_s = 5500.0 * units::rpm;
+  best_line_split control;
+  control.line = best_efficiency_line(engine);
+  using car = power_split<map_engine<linear_interp>, map_motor, rint_battery, best_line_split,
+                          physical_power_split_rules>;
+  const car d({out.id, body, 700.0, common, control, {}, {}}, engine, mg1, mg2, pack);
+  report::run_hybrid_variant(out, d, prius_cycles(), "default", 0.50, 0.70);
+  return out;
+}
+
+inline const report::table_columns prius_columns{{{"hevsim thesis", "thesis"},
+                                                  {"hevsim thesis, SoC-corrected", "thesis corrected"},
+                                                  {"hevsim thesis, zero-ΔSoC", "thesis zero-ΔSoC"}},
+                                                 "thesis corrected",
+                                                 "thesis corrected"};
+inline const report::table_columns prius_measured_columns{{{"hevsim default", "default"},
+                                                           {"hevsim default, SoC-corrected", "default corrected"},
+                                                           {"hevsim default, zero-ΔSoC", "default zero-ΔSoC"}},
+                                                          "default corrected",
+                                                          "default corrected"};
+
+/// Component operating ranges per run, beside the limits they must respect.
+inline void print_prius_ranges(std::ostream& os, const report::vehicle_report& v, double engine_max_rpm,
+                               double mg1_max_rpm, double mg2_max_rpm) {
+  os << "Component operating ranges (limits: engine ≤ " << report::fmt(engine_max_rpm, 0) << " rpm, MG1 ±"
+     << report::fmt(mg1_max_rpm, 0) << " rpm, MG2 ≤ " << report::fmt(mg2_max_rpm, 0) << " rpm):\n\n"
+     << "| cycle | variant | engine rpm max | engine N·m max | MG1 rpm min … max | MG1 N·m min … max | MG2 rpm max | "
+        "MG2 N·m min … max | speed violations s (engine / MG1 / MG2) | energy created by thesis defects kWh |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < v.runs.size() && i < v.ranges.size(); ++i) {
+    const auto& r = v.runs[i];
+    auto rg = [&](const char* name) {
+      for (const auto& x : v.ranges[i].ranges)
+        if (x.name == name) return x;
+      return hevsim::summary_recorder::range{};
+    };
+    const double rpm = 1.0 / units::rpm;
+    const auto e = rg("engine_rad_s"), et = rg("engine_Nm"), g = rg("mg1_rad_s"), gt = rg("mg1_Nm"),
+               m = rg("mg2_rad_s"), mt = rg("mg2_Nm");
+    const auto& c = r.counters;
+    os << "| " << r.cycle << " | " << r.variant << " | " << report::fmt(e.max * rpm, 0) << " | "
+       << report::fmt(et.max, 1) << " | " << report::fmt(g.min * rpm, 0) << " … " << report::fmt(g.max * rpm, 0)
+       << " | " << report::fmt(gt.min, 1) << " … " << report::fmt(gt.max, 1) << " | " << report::fmt(m.max * rpm, 0)
+       << " | " << report::fmt(mt.min, 1) << " … " << report::fmt(mt.max, 1) << " | "
+       << report::fmt(c.engine_speed_violation.seconds, 0) << " / " << report::fmt(c.mg1_speed_violation.seconds, 0)
+       << " / " << report::fmt(c.mg2_speed_violation.seconds, 0) << " | "
+       << report::fmt(c.energy_created.energy_J / 3.6e6, 3) << " |\n";
+  }
+  os << "\n";
+}
+
+}  // namespace vehicles

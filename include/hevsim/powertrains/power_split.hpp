@@ -1,0 +1,504 @@
+#pragma once
+/// @file
+/// The power-split hybrid (the 1997 Toyota Prius): engine on the carrier of
+/// a planetary gear set, generator (MG1) on the sun, motor (MG2) and the
+/// final drive on the ring; battery and accessories on the electric bus.
+/// The engine speed is the extra degree of freedom: the controller sets it
+/// and MG1 holds it.
+///
+/// Rule sets:
+/// - `thesis_power_split_rules`: the printed PARSER module (§5.4) with the
+///   motor's electrical power corrected in both quadrants (§9 item 2) and
+///   the battery limited beyond its power limit; it keeps the two defects
+///   that create energy (the differential efficiency divides the demand in
+///   both directions; the generator efficiency multiplies its power when
+///   it motors), books them as negative losses and counts them.
+/// - `physical_power_split_rules` (default): measured MG1 and MG2 maps and
+///   envelopes, the engine on its best-efficiency line within the speed
+///   limits of engine and MG1, losses booked where they occur.
+#include <boost/hana/define_struct.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+
+#include <hevsim/components/battery.hpp>
+#include <hevsim/components/cold_start.hpp>
+#include <hevsim/components/electric_bus.hpp>
+#include <hevsim/components/map_engine.hpp>
+#include <hevsim/components/map_motor.hpp>
+#include <hevsim/components/planetary.hpp>
+#include <hevsim/control/cvt_ratio.hpp>
+#include <hevsim/core/cycle.hpp>
+#include <hevsim/core/ledger.hpp>
+#include <hevsim/core/results.hpp>
+#include <hevsim/core/road_load.hpp>
+#include <hevsim/core/units.hpp>
+
+namespace hevsim {
+
+/// Operating mode of a power-split step (thesis §5.4 item 9).
+enum class split_mode : int { zev = 0, battery_assist = 1, load_levelling = 2 };
+
+struct power_split_point {
+  BOOST_HANA_DEFINE_STRUCT(power_split_point,
+    (double, accel_mps2),
+    (double, wheel_W),
+    (double, mode),          ///< 0 ZEV, 1 battery assist, 2 load levelling
+    (double, engine_rad_s),  ///< carrier
+    (double, engine_Nm),
+    (double, engine_W),
+    (double, fuel_W),
+    (double, mg1_rad_s),     ///< sun
+    (double, mg1_Nm),
+    (double, mg1_elec_W),
+    (double, mg2_rad_s),     ///< ring
+    (double, mg2_Nm),
+    (double, mg2_elec_W),
+    (double, battery_W),
+    (double, battery_V),
+    (double, battery_A),
+    (double, soc),
+    (double, brakes_W),
+    (double, planetary_check_W)  ///< Ps + Pc + Pr + loss: 0 up to round-off
+  );
+};
+
+struct power_split_output {
+  power_split_point point{};
+  energy_accounts flows{};
+  step_events events{};
+  double crank_W = 0.0;
+  double motor_electrical_W = 0.0;  ///< MG2 + MG1 electrical (thesis Wh/mi basis)
+};
+
+struct power_split_state {
+  battery_state battery{};
+  std::array<double, 7> demand_history{};  ///< last wheel powers, newest first (thesis 7-s mean)
+  std::size_t steps = 0;
+  double charge_W = 0.0;     ///< thesis CRG; default: unused
+  double engine_run_s = 0.0;
+  bool engine_on = false;    ///< default controller's on/off state
+  double since_switch_s = 1e9;
+};
+
+struct power_split_common {
+  simple_planetary planetary{};
+  double final_drive_ratio = 3.93;
+  double final_drive_efficiency = 1.0;
+  double initial_soc = 0.6;
+  double engine_max_speed_rad_s = 4000.0 * units::rpm;
+  double mg1_max_speed_rad_s = 5500.0 * units::rpm;
+};
+
+namespace detail {
+template <Battery B>
+inline battery_output book_split_bus(const B& battery, battery_state& s, double machines_e, double acc, double dt,
+                                     power_split_output& out) noexcept {
+  const bus_output bus = electric_bus::step(battery, s, machines_e, acc, 0.0, dt);
+  const battery_output& b = bus.battery;
+  out.events.battery_power_limited = b.power_limited;
+  out.events.soc_limited = b.soc_limited;
+  out.events.battery_shortfall_W = bus.shortfall_W + bus.dumped_W;
+  out.flows.sources.unserved += bus.shortfall_W;
+  out.flows.sinks.brakes += bus.dumped_W;
+  out.flows.sinks.battery_loss = b.loss_W;
+  out.flows.stored.battery = -b.chemical_W;
+  out.point.battery_W = b.terminal_W;
+  out.point.battery_V = b.terminal_V;
+  out.point.battery_A = b.current_A;
+  out.point.soc = s.soc;
+  return b;
+}
+}  // namespace detail
+
+/// The printed PARSER module (thesis-model.md §5.4).
+struct thesis_power_split_rules {
+  static constexpr const char* name = "thesis";
+  static constexpr reporting_units conventions{units::mile_thesis, units::gasoline_gallon_thesis_J};
+
+  double regen_limit_W = 35000.0;
+  double differential_efficiency = 0.95;
+  double engine_off_speed_mps = 5.0;
+  double load_limit_W = 40000.0;
+  double charge_gain_W = 50000.0;   ///< CRG = (target − SoC)·gain
+  double charge_target_soc = 0.7;
+  double miller_factor = 1.05;      ///< engine efficiency × this (the thesis's "Miller cycle")
+  std::size_t soak_first = 1357, soak_last = 1990;
+  double cold_start_steps = 240.0;
+  static constexpr double pi_thesis = 3.14159;  ///< as the printed program rounds it
+
+  template <class PT>
+  power_split_output step(const PT& pt, power_split_state& s, const drive_cycle& c, std::size_t k) const noexcept {
+    power_split_output out;
+    const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
+    const auto& cm = pt.common();
+    const auto& pg = cm.planetary;
+    out.point.accel_mps2 = d.accel_mps2;
+    out.point.wheel_W = d.wheel_W();
+    out.point.soc = s.battery.soc;
+    const double p_t = d.wheel_W();
+    // The 7-s history includes every sample, the first too.
+    for (std::size_t j = s.demand_history.size() - 1; j > 0; --j) s.demand_history[j] = s.demand_history[j - 1];
+    s.demand_history[0] = p_t;
+    ++s.steps;
+    if (k == 0) return out;
+    const std::size_t i = k + 1;
+    const bool in_soak = i >= soak_first && i <= soak_last;
+
+    // 1. Ring (= MG2) speed and the torque asked of it.
+    const double w_t = d.wheel_speed > 0.0 ? d.wheel_speed : 1e-4;
+    const double w_r = cm.final_drive_ratio * w_t;
+    const double t_n = p_t / (w_r * differential_efficiency);  // divides in both directions (defect kept)
+
+    // 2. Mean demand over the last 7 steps (or the last two early on).
+    double p_bar = 0.0;
+    if (i > 7) {
+      for (double x : s.demand_history) p_bar += x;
+      p_bar /= 7.0;
+    } else {
+      p_bar = 0.5 * (s.demand_history[0] + s.demand_history[1]);
+    }
+
+    // 3. Engine speed and power laws.
+    const double crg = s.charge_W;
+    double w_e = 0.0, p_eng = 0.0;
+    if (d.speed_mps >= engine_off_speed_mps) {
+      w_e = std::max(800.0 + (crg + 0.7 * p_bar) / 15.0, 750.0) * 2.0 * pi_thesis / 60.0;
+      p_eng = p_bar > load_limit_W ? load_limit_W + crg : 0.7 * p_bar + crg;
+      if (p_eng < crg) {
+        if (crg < 0.0) {
+          p_eng = 0.0;
+          w_e = 1e-5;
+        } else {
+          p_eng = crg;
+        }
+      } else if (p_eng < 0.0) {
+        p_eng = 0.0;
+        w_e = 1e-5;
+      }
+    }
+    const double t_c = w_e > 0.0 ? p_eng / w_e : 0.0;
+
+    // 4. Planetary: sun speed, torque split, motor takes the rest.
+    const double w_s = pg.sun_speed(w_e, w_r);
+    const auto split = pg.split(t_c);
+    const double t_m = t_n + split.ring_Nm;
+    double p_m = t_m * w_r;
+    double brakes = 0.0;
+    if (p_m < -regen_limit_W) {
+      brakes = -p_m - regen_limit_W;
+      p_m = -regen_limit_W;
+    }
+    const double p_s = split.sun_Nm * w_s;
+
+    // 5. Generator (fixed efficiency, also when it motors: defect kept) and motor.
+    const double p_gen = p_s * pt.generator().efficiency();
+    const motor_point mp = pt.motor().template run<motor_model::thesis>(w_r, t_m);  // |Tm| unclipped
+    const double eta_m = mp.efficiency;
+    const double pe_m = p_m >= 0.0 ? p_m / eta_m : p_m * eta_m;  // §9 item 2 corrected
+    out.events.motor_map_outside = mp.outside_map;
+    out.events.motor_efficiency_clipped = mp.clipped;
+
+    // 6. Engine efficiency ×1.05, at least 0.005.
+    double fuel = 0.0;
+    if (p_eng > 0.0) {
+      thesis_lookup_result look = pt.engine().thesis_efficiency(w_e, t_c);
+      if (look.efficiency == 0.0) look.efficiency = 0.28;
+      out.events.thesis_fallback = look.flag != thesis_lookup_flag::none;
+      fuel = p_eng / std::max(look.efficiency * miller_factor, 0.005);
+    }
+    // 8. Running time counts fuelled steps; cold start on the cold-start trace.
+    if (fuel > 1.0) s.engine_run_s += 1.0;
+    const double n = s.engine_run_s;
+    if (c.cold_start && fuel > 1.0 && n < cold_start_steps) fuel *= 2.0 - n / cold_start_steps;
+
+    // 7. Bus and battery; next step's charge term.
+    const double acc = in_soak ? 0.0 : pt.accessory_W();
+    const battery_output b = detail::book_split_bus(pt.battery(), s.battery, pe_m + p_gen, acc, c.dt_s, out);
+    s.charge_W = (charge_target_soc - s.battery.soc) * charge_gain_W;
+
+    out.point.mode = static_cast<double>(p_eng == 0.0      ? split_mode::zev
+                                         : b.terminal_W > 0.0 ? split_mode::battery_assist
+                                                              : split_mode::load_levelling);
+    out.events.engine_on = fuel > 0.0;
+    out.events.engine_speed_violation = p_eng > 0.0 && w_e > cm.engine_max_speed_rad_s;
+    out.events.mg1_speed_violation = std::abs(w_s) > cm.mg1_max_speed_rad_s;
+    out.events.mg2_speed_violation = w_r > pt.motor().max_speed();
+    out.crank_W = p_eng;
+    out.motor_electrical_W = pe_m + p_gen;
+
+    auto& p = out.point;
+    p.engine_rad_s = w_e;
+    p.engine_Nm = t_c;
+    p.engine_W = p_eng;
+    p.fuel_W = fuel;
+    p.mg1_rad_s = w_s;
+    p.mg1_Nm = split.sun_Nm;
+    p.mg1_elec_W = p_gen;
+    p.mg2_rad_s = w_r;
+    p.mg2_Nm = t_m;
+    p.mg2_elec_W = pe_m;
+    p.brakes_W = brakes;
+    p.planetary_check_W = p_s + t_c * w_e + split.ring_Nm * w_r + pg.loss_W(t_c, w_e, w_r);
+
+    auto& f = out.flows;
+    f.sources.fuel = fuel;
+    f.sinks.aero = d.aero_W;
+    f.sinks.rolling = d.rolling_W;
+    f.sinks.brakes += brakes;
+    f.sinks.engine_loss = fuel - p_eng;
+    f.sinks.final_drive = t_n * w_r - p_t;   // negative when regenerating: the defect
+    f.sinks.generator_loss = p_gen - p_s;    // negative when MG1 motors: the defect
+    f.sinks.motor_loss = pe_m - p_m;
+    f.sinks.gearbox = pg.loss_W(t_c, w_e, w_r);
+    f.sinks.accessories = acc;
+    f.stored.kinetic = d.inertia_W;
+    f.stored.potential = d.grade_W;
+    out.events.energy_created_W = std::max(0.0, -f.sinks.final_drive) + std::max(0.0, -f.sinks.generator_loss);
+    return out;
+  }
+};
+
+/// Controller slot for rule sets that carry their own control law (the
+/// thesis's PARSER rules).
+struct rules_own_control {};
+
+/// The default controller: the engine on its best-efficiency line.
+struct best_line_split {
+  best_efficiency_line line{};
+  double soc_target = 0.6;
+  double soc_low = 0.45;
+  double soc_high = 0.75;
+  double charge_gain_W = 50000.0;     ///< charge request per unit of SoC below target, W
+  double launch_speed_mps = 12.5 * units::mph;  ///< electric below this unless the SoC is low
+  double engine_on_W = 7000.0;        ///< start when the request exceeds this
+  double engine_off_W = 3500.0;       ///< stop when it falls below this
+  double min_switch_s = 5.0;          ///< least time between starts and stops
+};
+
+/// The hevsim default power-split rules (measured parts).
+struct physical_power_split_rules {
+  static constexpr const char* name = "default";
+  static constexpr reporting_units conventions{units::mile, units::gasoline_gallon_epa_J};
+
+  template <class PT>
+  power_split_output step(const PT& pt, power_split_state& s, const drive_cycle& c, std::size_t k) const noexcept {
+    power_split_output out;
+    const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
+    const auto& cm = pt.common();
+    const auto& pg = cm.planetary;
+    const auto& ctl = pt.controller();
+    const auto& eng = pt.engine();
+    const auto& mg1 = pt.generator();
+    const auto& mg2 = pt.motor();
+    const bool key = c.key_is_on(k);
+    const double acc = key ? pt.accessory_W() : 0.0;
+
+    // Ring demand through the final drive, losses in the right direction.
+    const double p_w = d.wheel_W();
+    const double w_r = cm.final_drive_ratio * d.wheel_speed;
+    const double eta_fd = cm.final_drive_efficiency;
+    const double p_ring = p_w >= 0.0 ? p_w / eta_fd : p_w * eta_fd;
+    const bool moving = w_r > 1e-6;
+
+    // Engine on/off with hysteresis and a minimum time between switches.
+    const double charge = ctl.charge_gain_W * (ctl.soc_target - s.battery.soc);
+    const double request = std::max(p_ring, 0.0) + acc + charge;
+    s.since_switch_s += c.dt_s;
+    bool want = s.engine_on;
+    if (!key) {
+      want = false;
+    } else if (s.battery.soc < ctl.soc_low) {
+      want = true;
+    } else if (std::abs(pg.sun_speed(0.0, w_r)) > cm.mg1_max_speed_rad_s) {
+      want = true;  // at this speed a stopped engine would over-speed MG1
+    } else if (!s.engine_on) {
+      want = request > ctl.engine_on_W && d.speed_mps >= ctl.launch_speed_mps;
+    } else {
+      want = !(request < ctl.engine_off_W || s.battery.soc > ctl.soc_high || !moving);
+    }
+    const bool forced = !key || s.battery.soc < ctl.soc_low || std::abs(pg.sun_speed(0.0, w_r)) > cm.mg1_max_speed_rad_s;
+    if (want != s.engine_on && (s.since_switch_s >= ctl.min_switch_s || forced)) {
+      s.engine_on = want;
+      s.since_switch_s = 0.0;
+    }
+
+    // Engine point on the best-efficiency line within the limits of the
+    // engine and MG1 (speed) and MG1 (torque).
+    double w_e = 0.0, t_e = 0.0;
+    if (s.engine_on) {
+      const double p_req = std::clamp(request, ctl.engine_off_W, ctl.line.max_power_W());
+      w_e = std::clamp(ctl.line.speed_for(p_req), eng.idle_speed(), cm.engine_max_speed_rad_s);
+      // |ωs| <= limit: ωe within [(Nr ωr − Ns ωs_max)/(Ns+Nr), (Nr ωr + Ns ωs_max)/(Ns+Nr)].
+      const double lo = pg.carrier_speed(-cm.mg1_max_speed_rad_s, w_r), hi = pg.carrier_speed(cm.mg1_max_speed_rad_s, w_r);
+      w_e = std::clamp(w_e, std::max(lo, eng.idle_speed()), std::min(hi, cm.engine_max_speed_rad_s));
+      t_e = std::min(p_req / w_e, eng.max_torque(w_e));
+      // MG1 must react Ts = −Te·Ns/(Ns+Nr) within its envelope.
+      const double w_s0 = pg.sun_speed(w_e, w_r);
+      const double ts_limit = std::min(mg1.max_torque(w_s0), -mg1.min_torque(w_s0));
+      t_e = std::min(t_e, ts_limit * (pg.ns() + pg.nr()) / pg.ns());
+    }
+    const double w_s = pg.sun_speed(w_e, w_r);
+    const auto split = pg.split(t_e);
+    const double p_eng = t_e * w_e;
+
+    // MG2 takes the rest of the ring torque, within its envelope.
+    double brakes = 0.0, unserved = 0.0;
+    double t_m = moving ? p_ring / w_r + split.ring_Nm : 0.0;
+    if (!moving && p_w < 0.0) brakes += -p_w;
+    if (moving) {
+      const double t_hi = mg2.max_torque(w_r), t_lo = mg2.min_torque(w_r);
+      if (t_m > t_hi) {
+        out.events.motor_torque_limited = true;
+        out.events.motor_torque_excess_Nm = t_m - t_hi;
+        unserved += (t_m - t_hi) * w_r;
+        t_m = t_hi;
+      } else if (t_m < t_lo) {
+        out.events.motor_torque_limited = true;
+        out.events.motor_torque_excess_Nm = t_lo - t_m;
+        brakes += (t_lo - t_m) * w_r;
+        t_m = t_lo;
+      }
+    }
+    const motor_point m2 = moving ? mg2.run(w_r, t_m) : motor_point{0, 0, 0, 0, false, false};
+    const motor_point m1 = s.engine_on ? mg1.run(w_s, split.sun_Nm) : motor_point{0, 0, 0, 0, false, false};
+    out.events.motor_map_outside = m2.outside_map || m1.outside_map;
+
+    double fuel = 0.0;
+    if (s.engine_on) {
+      const engine_fuel ef = eng.fuel(w_e, t_e);
+      fuel = ef.fuel_W;
+      out.events.engine_map_clamped = ef.outside_map;
+      if (c.cold_start) fuel *= pt.cold_start().factor(s.engine_run_s);
+      s.engine_run_s += c.dt_s;
+    }
+
+    const battery_output b =
+        detail::book_split_bus(pt.battery(), s.battery, m2.electrical_W + m1.electrical_W, acc, c.dt_s, out);
+    out.flows.sources.unserved += unserved;
+    out.events.unserved_W = out.flows.sources.unserved;
+
+    out.point.mode = static_cast<double>(!s.engine_on         ? split_mode::zev
+                                         : b.terminal_W > 0.0 ? split_mode::battery_assist
+                                                              : split_mode::load_levelling);
+    out.events.engine_on = s.engine_on;
+    out.events.engine_speed_violation = s.engine_on && (w_e > cm.engine_max_speed_rad_s || w_e < eng.idle_speed());
+    out.events.mg1_speed_violation = std::abs(w_s) > cm.mg1_max_speed_rad_s;
+    out.events.mg2_speed_violation = w_r > mg2.max_speed();
+    out.crank_W = p_eng;
+    out.motor_electrical_W = m2.electrical_W + m1.electrical_W;
+
+    auto& p = out.point;
+    p.accel_mps2 = d.accel_mps2;
+    p.wheel_W = p_w;
+    p.engine_rad_s = w_e;
+    p.engine_Nm = t_e;
+    p.engine_W = p_eng;
+    p.fuel_W = fuel;
+    p.mg1_rad_s = w_s;
+    p.mg1_Nm = split.sun_Nm;
+    p.mg1_elec_W = m1.electrical_W;
+    p.mg2_rad_s = w_r;
+    p.mg2_Nm = t_m;
+    p.mg2_elec_W = m2.electrical_W;
+    p.brakes_W = brakes;
+    p.planetary_check_W = split.sun_Nm * w_s + t_e * w_e + split.ring_Nm * w_r + pg.loss_W(t_e, w_e, w_r);
+
+    auto& f = out.flows;
+    f.sources.fuel = fuel;
+    f.sinks.aero = d.aero_W;
+    f.sinks.rolling = d.rolling_W;
+    f.sinks.brakes += brakes;
+    f.sinks.engine_loss = fuel - p_eng;
+    f.sinks.final_drive = moving ? p_ring - p_w : 0.0;
+    f.sinks.gearbox = pg.loss_W(t_e, w_e, w_r);
+    f.sinks.generator_loss = m1.electrical_W - m1.mechanical_W;
+    f.sinks.motor_loss = m2.electrical_W - m2.mechanical_W;
+    f.sinks.accessories = acc;
+    f.stored.kinetic = d.inertia_W;
+    f.stored.potential = d.grade_W;
+    return out;
+  }
+};
+
+/// A power-split hybrid as a type. `Generator` is MG1: a map_motor (measured)
+/// or a fixed_efficiency_generator (the thesis's alternator).
+template <class Engine, class Generator, Battery B, class Controller, class Rules,
+          ColdStartModel ColdStart = linear_cold_start, AccelerationScheme Accel = five_point_acceleration>
+class power_split {
+ public:
+  using engine_type = Engine;
+  using battery_type = B;
+  using state_type = power_split_state;
+  using output_type = power_split_output;
+  using acceleration = Accel;
+
+  struct params {
+    std::string vehicle_id;
+    vehicle_body body;
+    double accessory_W = 500.0;  ///< on the bus, W; >= 0
+    power_split_common common{};
+    Controller controller{};
+    Rules rules{};
+    ColdStart cold_start{};
+  };
+
+  /// @throws data_error if a parameter is out of range.
+  power_split(params p, Engine engine, Generator mg1, map_motor mg2, B battery)
+      : p_(std::move(p)), engine_(std::move(engine)), mg1_(std::move(mg1)), mg2_(std::move(mg2)),
+        battery_(std::move(battery)) {
+    p_.body.validate();
+    p_.common.planetary.validate();
+    auto need = [&](bool ok, const char* f, double v) {
+      if (!ok) throw data_error(detail::concat("power_split '", p_.vehicle_id, "': ", f, " out of range (", v, ")"));
+    };
+    need(p_.accessory_W >= 0.0, "accessory_W", p_.accessory_W);
+    need(p_.common.final_drive_ratio > 0.0, "final_drive_ratio", p_.common.final_drive_ratio);
+    need(p_.common.final_drive_efficiency > 0.0 && p_.common.final_drive_efficiency <= 1.0, "final_drive_efficiency",
+         p_.common.final_drive_efficiency);
+    need(p_.common.initial_soc >= 0.0 && p_.common.initial_soc <= 1.0, "initial_soc", p_.common.initial_soc);
+  }
+
+  [[nodiscard]] state_type initial_state(const drive_cycle&) const noexcept {
+    state_type s;
+    s.battery.soc = p_.common.initial_soc;
+    return s;
+  }
+  [[nodiscard]] output_type step(state_type& s, const drive_cycle& c, std::size_t k) const noexcept {
+    return p_.rules.step(*this, s, c, k);
+  }
+  [[nodiscard]] double state_of_charge(const state_type& s) const noexcept { return s.battery.soc; }
+
+  [[nodiscard]] reporting_units conventions() const noexcept { return Rules::conventions; }
+  [[nodiscard]] const std::string& vehicle_id() const noexcept { return p_.vehicle_id; }
+  [[nodiscard]] std::string variant_name() const { return Rules::name; }
+  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine_.fuel_J_per_L(); }
+
+  [[nodiscard]] const vehicle_body& body() const noexcept { return p_.body; }
+  [[nodiscard]] const power_split_common& common() const noexcept { return p_.common; }
+  [[nodiscard]] const Engine& engine() const noexcept { return engine_; }
+  [[nodiscard]] const Generator& generator() const noexcept { return mg1_; }
+  [[nodiscard]] const map_motor& motor() const noexcept { return mg2_; }
+  [[nodiscard]] const B& battery() const noexcept { return battery_; }
+  [[nodiscard]] const Controller& controller() const noexcept { return p_.controller; }
+  [[nodiscard]] const ColdStart& cold_start() const noexcept { return p_.cold_start; }
+  [[nodiscard]] double accessory_W() const noexcept { return p_.accessory_W; }
+  [[nodiscard]] power_split with_initial_soc(double soc) const {
+    power_split copy = *this;
+    copy.p_.common.initial_soc = soc;
+    return copy;
+  }
+
+ private:
+  params p_;
+  Engine engine_;
+  Generator mg1_;
+  map_motor mg2_;
+  B battery_;
+};
+
+}  // namespace hevsim

@@ -13,6 +13,8 @@ foreach(source IN LISTS hevsim_bench_sources)
   get_filename_component(name "${source}" NAME_WE)
   add_executable(${name} "${source}")
   target_link_libraries(${name} PRIVATE benchmark::benchmark)
+  # The thesis vehicles are defined once, in examples/vehicles/.
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/examples")
   hevsim_add_program(${name})
   target_compile_options(${name} PRIVATE -O3)
   target_compile_definitions(${name} PRIVATE NDEBUG)

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 namespace {
@@ -35,13 +36,16 @@ struct error_stats {
 
 void summary(std::ostream& os, const std::vector<report::vehicle_report>& all) {
   error_stats thesis_vs_actual, hv_thesis_vs_actual, hv_default_vs_actual, hv_thesis_vs_thesis, hv_default_vs_unadj;
+  std::set<std::pair<std::string, std::string>> seen;  // a published row counts once
   for (const auto& v : all)
     for (const auto& row : v.rows) {
       if (v.quantity != "mpge") continue;
-      const bool hybrid = v.derived.count({row.cycle, "default corrected"}) > 0;
+      const bool hybrid = !v.derived.empty();
       const auto t = v.value(row.cycle, hybrid ? "thesis corrected" : "thesis");
       const auto d = v.value(row.cycle, hybrid ? "default corrected" : "default");
-      thesis_vs_actual.add(report::pct(row.thesis, row.actual));
+      std::string base = v.id;
+      if (const auto at = base.find("_measured"); at != std::string::npos) base.erase(at);
+      if (seen.insert({base, row.cycle}).second) thesis_vs_actual.add(report::pct(row.thesis, row.actual));
       hv_thesis_vs_actual.add(report::pct(t, row.actual));
       hv_default_vs_actual.add(report::pct(d, row.actual));
       hv_thesis_vs_thesis.add(report::pct(t, row.thesis));

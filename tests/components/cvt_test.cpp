@@ -43,7 +43,7 @@ nlohmann::json justy_json() {
 // Axis points exactly as the file gives them.
 constexpr double T1 = 13.5568424261, T2 = 27.1136848522, T3 = 40.6705272783, T4 = 54.2273697044,
                  T5 = 67.7842121304, T6 = 81.3410545565;
-constexpr double W1 = 157.079632679, W2 = 209.439510239, W3 = 261.799387799, W4 = 314.159265359,
+constexpr double W1 = 157.079632679, W3 = 261.799387799, W4 = 314.159265359,
                  W5 = 366.519142919;
 
 pushbelt_cvt justy() { return pushbelt_cvt(hevsim::io::load_cvt_map(justy_path), {}); }
@@ -138,12 +138,9 @@ TEST_CASE("load_cvt_map keeps an increasing pulley-ratio axis and its tables in 
   CHECK(d.efficiency[7] == 0.94);
 }
 
-// BUG: load_cvt_map's documentation says it throws data_error when the
-// pulley-ratio axis is not monotonic ("any other order is rejected"), but it
-// only checks for a strictly decreasing axis and otherwise copies the axis
-// unchanged; [1, 3, 2] loads without error. (The non-monotonic axis is only
-// rejected later, when a pushbelt_cvt is built from the data: see the next test.)
-TEST_CASE("load_cvt_map rejects a non-monotonic pulley-ratio axis with data_error" * doctest::skip()) {
+// Regression: the loader once accepted a non-monotonic ratio axis (only a
+// decreasing one was reversed; anything else was copied unchecked).
+TEST_CASE("load_cvt_map rejects a non-monotonic pulley-ratio axis with data_error") {
   const auto dir = hevsim_test::test_dir("cvt_nonmonotonic");
   const std::string path = hevsim_test::write_file(
       dir / "bad.json", small_cvt_json("[1, 3, 2]", "[[[0.9, 0.9], [0.9, 0.9]], [[0.9, 0.9], [0.9, 0.9]], "
@@ -151,16 +148,17 @@ TEST_CASE("load_cvt_map rejects a non-monotonic pulley-ratio axis with data_erro
   CHECK_THROWS_AS((void)hevsim::io::load_cvt_map(path), data_error);
 }
 
-TEST_CASE("pushbelt_cvt rejects a map whose ratio axis from a file is not monotonic") {
-  const auto dir = hevsim_test::test_dir("cvt_nonmonotonic_build");
-  const std::string path = hevsim_test::write_file(
-      dir / "bad.json", small_cvt_json("[1, 3, 2]", "[[[0.9, 0.9], [0.9, 0.9]], [[0.9, 0.9], [0.9, 0.9]], "
-                                                    "[[0.9, 0.9], [0.9, 0.9]]]"));
+TEST_CASE("pushbelt_cvt rejects map data whose ratio axis is not monotonic") {
+  // Data built in code skips the loader: the component's own axis check
+  // must catch [1, 3, 2] (1 < 3 but 3 > 2) and name the ratio axis.
+  cvt_map_data d = flat_map(0.9);
+  d.id = "small";
+  d.ratio = hevsim_test::vec({1.0, 3.0, 2.0});
+  d.efficiency = Eigen::VectorXd::Constant(3 * d.torque_Nm.size() * d.speed_rad_s.size(), 0.9);
   const std::string msg = data_error_message([&] {
-    const pushbelt_cvt c(hevsim::io::load_cvt_map(path), {});
+    const pushbelt_cvt c(d, {});
     (void)c;
   });
-  // 1 < 3 but 3 > 2: the axis check names the ratio axis of map "small".
   CHECK(contains(msg, "small.ratio"));
   CHECK(contains(msg, "increasing"));
 }

@@ -16,6 +16,7 @@
 #include <hevsim/core/units.hpp>
 #include <hevsim/io/json_data.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -262,6 +263,8 @@ TEST_CASE("best_efficiency_ratio picks the feasible engine speed of least fuel f
   REQUIRE(pw.size() == 60);
   CHECK(pw.back() == doctest::Approx(24000.0).epsilon(1e-12));
   CHECK(pw.front() == doctest::Approx(400.0).epsilon(1e-12));
+  CHECK(line.line().max_power_W() == doctest::Approx(24000.0).epsilon(1e-12));
+  CHECK(line.line().idle_speed() == 100.0);
   for (Eigen::Index i = 0; i < pw.size(); i += 7) {
     const double p = pw[i];
     CAPTURE(p);
@@ -269,6 +272,8 @@ TEST_CASE("best_efficiency_ratio picks the feasible engine speed of least fuel f
   }
   // 24 kW needs 80 N·m at 300 rad/s: every lower speed would need more than full load.
   CHECK(line.line().speed_for(24000.0) == doctest::Approx(300.0).epsilon(1e-12));
+  // Below the first tabulated power (400 W) the line holds its first speed, never below idle.
+  CHECK(line.line().speed_for(100.0) == doctest::Approx(std::max(100.0, brute_force_best_speed(e, 400.0, 200))));
 }
 
 TEST_CASE("best_efficiency_ratio finds the interior optimum of the hand map at 4 kW") {

@@ -47,10 +47,12 @@ struct simple_planetary {
   [[nodiscard]] constexpr torques split(double carrier_Nm) const noexcept {
     return {-carrier_Nm * ns() / (ns() + nr()), -carrier_Nm * nr() / (ns() + nr()) * mesh_efficiency};
   }
-  /// Power lost in the set, W: −(Ps + Pc + Pr) (0 when lossless).
+  /// Power lost in the set, W: the net power the three shafts put in,
+  /// Ps + Pc + Pr (0 when lossless; (1 − η)·|Tr·ωr| of the lossless ring
+  /// power otherwise).
   [[nodiscard]] constexpr double loss_W(double carrier_Nm, double carrier, double ring) const noexcept {
     const torques t = split(carrier_Nm);
-    return -(t.sun_Nm * sun_speed(carrier, ring) + carrier_Nm * carrier + t.ring_Nm * ring);
+    return t.sun_Nm * sun_speed(carrier, ring) + carrier_Nm * carrier + t.ring_Nm * ring;
   }
 };
 

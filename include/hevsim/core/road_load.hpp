@@ -79,15 +79,17 @@ template <AccelerationScheme Accel>
 [[nodiscard]] inline road_demand road_load(const vehicle_body& b, const drive_cycle& c, std::size_t k) noexcept {
   const double v = c.speed_mps[k];
   const double a = Accel::at(c, k);
-  const double theta = std::atan(c.grade_at(k));
+  // cos θ and sin θ from the grade g = tan θ without trigonometry.
+  const double g = c.grade_at(k);
+  const double cos_t = 1.0 / std::sqrt(1.0 + g * g), sin_t = g * cos_t;
   road_demand d{};
   d.speed_mps = v;
   d.accel_mps2 = a;
   d.wheel_speed = v / b.wheel_radius_m;
   d.inertia_W = b.mass_kg * a * v;
   d.aero_W = 0.5 * b.air_density * b.drag_coefficient * b.frontal_area_m2 * v * v * v;
-  d.rolling_W = v > 0.0 ? b.rolling_coefficient * b.mass_kg * b.gravity * std::cos(theta) * v : 0.0;
-  d.grade_W = b.mass_kg * b.gravity * std::sin(theta) * v;
+  d.rolling_W = v > 0.0 ? b.rolling_coefficient * b.mass_kg * b.gravity * cos_t * v : 0.0;
+  d.grade_W = b.mass_kg * b.gravity * sin_t * v;
   return d;
 }
 

@@ -205,8 +205,14 @@ using hevsim::detail::concat;
   const Eigen::Index nr = ratio.size(), nt = d.torque_Nm.size(), nw = d.speed_rad_s.size();
   if (!e.is_array() || static_cast<Eigen::Index>(e.size()) != nr)
     throw data_error(concat(path, ": field 'efficiency_by_ratio' must have ", nr, " ratio tables"));
-  bool decreasing = nr >= 2;
-  for (Eigen::Index r = 0; r + 1 < nr; ++r) decreasing = decreasing && ratio[r] > ratio[r + 1];
+  bool decreasing = nr >= 2, increasing = nr >= 2;
+  for (Eigen::Index r = 0; r + 1 < nr; ++r) {
+    decreasing = decreasing && ratio[r] > ratio[r + 1];
+    increasing = increasing && ratio[r] < ratio[r + 1];
+  }
+  if (!decreasing && !increasing)
+    throw data_error(concat(path, ": field 'pulley_ratio' must be strictly monotonic (first values ",
+                            nr >= 1 ? ratio[0] : 0.0, ", ", nr >= 2 ? ratio[1] : 0.0, ", ...)"));
   d.ratio.resize(nr);
   d.efficiency.resize(nr * nt * nw);
   for (Eigen::Index r = 0; r < nr; ++r) {

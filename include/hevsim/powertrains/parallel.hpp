@@ -185,8 +185,9 @@ struct thesis_parallel_rules {
     const double t_e = p_eng / w_e;
     if (cmd.mode == engine_mode::deliver && p_eng > 0.0) {
       thesis_lookup_result look = pt.engine().thesis_efficiency(w_e, t_e);
-      if (look.efficiency == 0.0) look.efficiency = 0.28;
-      out.events.thesis_fallback = look.flag != thesis_lookup_flag::none;
+      const bool zero_cell = look.efficiency == 0.0;
+      if (zero_cell) look.efficiency = 0.28;  // the callers' replacement for a zero map cell
+      out.events.thesis_fallback = zero_cell || look.flag != thesis_lookup_flag::none;
       fuel = p_eng / look.efficiency;
     }
     s.engine_speed = is_running(cmd.mode) ? w_e : 0.0;
@@ -256,7 +257,8 @@ struct physical_parallel_rules {
     std::size_t gear = 1;
     double w_in = 0.0, gb_in = 0.0;
     if (moving) {
-      gear = pt.shift().select(gb, eng, shift_query{s.drive.gear, d.wheel_speed, p_w, acc, s.drive.since_shift_s, k});
+      // The accessories hang on the bus, not on the shaft: the schedule sees none.
+      gear = pt.shift().select(gb, eng, shift_query{s.drive.gear, d.wheel_speed, p_w, 0.0, s.drive.since_shift_s, k});
       w_in = gb.input_speed(gear, d.wheel_speed);
       const double eta_g = gb.gear_efficiency(gear, w_in), eta_fd = gb.final_drive_efficiency;
       const double fd_in = p_w >= 0.0 ? p_w / eta_fd : p_w * eta_fd;

@@ -63,7 +63,7 @@ struct power_split_point {
     (double, battery_A),
     (double, soc),
     (double, brakes_W),
-    (double, planetary_check_W)  ///< Ps + Pc + Pr + loss: 0 up to round-off
+    (double, planetary_check_W)  ///< Ps + Pc + Pr − loss: 0 up to round-off
   );
 };
 
@@ -207,8 +207,9 @@ struct thesis_power_split_rules {
     double fuel = 0.0;
     if (p_eng > 0.0) {
       thesis_lookup_result look = pt.engine().thesis_efficiency(w_e, t_c);
-      if (look.efficiency == 0.0) look.efficiency = 0.28;
-      out.events.thesis_fallback = look.flag != thesis_lookup_flag::none;
+      const bool zero_cell = look.efficiency == 0.0;
+      if (zero_cell) look.efficiency = 0.28;  // the callers' replacement for a zero map cell
+      out.events.thesis_fallback = zero_cell || look.flag != thesis_lookup_flag::none;
       fuel = p_eng / std::max(look.efficiency * miller_factor, 0.005);
     }
     // 8. Running time counts fuelled steps; cold start on the cold-start trace.
@@ -226,7 +227,7 @@ struct thesis_power_split_rules {
                                                               : split_mode::load_levelling);
     out.events.engine_on = fuel > 0.0;
     out.events.engine_speed_violation = p_eng > 0.0 && w_e > cm.engine_max_speed_rad_s;
-    out.events.mg1_speed_violation = std::abs(w_s) > cm.mg1_max_speed_rad_s;
+    out.events.mg1_speed_violation = std::abs(w_s) > cm.mg1_max_speed_rad_s * (1.0 + 1e-9);  // held exactly at the limit is not over it
     out.events.mg2_speed_violation = w_r > pt.motor().max_speed();
     out.crank_W = p_eng;
     out.motor_electrical_W = pe_m + p_gen;
@@ -243,7 +244,7 @@ struct thesis_power_split_rules {
     p.mg2_Nm = t_m;
     p.mg2_elec_W = pe_m;
     p.brakes_W = brakes;
-    p.planetary_check_W = p_s + t_c * w_e + split.ring_Nm * w_r + pg.loss_W(t_c, w_e, w_r);
+    p.planetary_check_W = p_s + t_c * w_e + split.ring_Nm * w_r - pg.loss_W(t_c, w_e, w_r);
 
     auto& f = out.flows;
     f.sources.fuel = fuel;
@@ -335,7 +336,11 @@ struct physical_power_split_rules {
       w_e = std::clamp(ctl.line.speed_for(p_req), eng.idle_speed(), cm.engine_max_speed_rad_s);
       // |ωs| <= limit: ωe within [(Nr ωr − Ns ωs_max)/(Ns+Nr), (Nr ωr + Ns ωs_max)/(Ns+Nr)].
       const double lo = pg.carrier_speed(-cm.mg1_max_speed_rad_s, w_r), hi = pg.carrier_speed(cm.mg1_max_speed_rad_s, w_r);
-      w_e = std::clamp(w_e, std::max(lo, eng.idle_speed()), std::min(hi, cm.engine_max_speed_rad_s));
+      const double w_lo = std::max(lo, eng.idle_speed()), w_hi = std::min(hi, cm.engine_max_speed_rad_s);
+      // If the two windows do not overlap (extreme vehicle speeds) no speed
+      // keeps both machines in range: hold the engine's own limit and let the
+      // MG1 violation be counted.
+      w_e = w_lo <= w_hi ? std::clamp(w_e, w_lo, w_hi) : std::min(w_lo, cm.engine_max_speed_rad_s);
       t_e = std::min(p_req / w_e, eng.max_torque(w_e));
       // MG1 must react Ts = −Te·Ns/(Ns+Nr) within its envelope.
       const double w_s0 = pg.sun_speed(w_e, w_r);
@@ -387,7 +392,7 @@ struct physical_power_split_rules {
                                                               : split_mode::load_levelling);
     out.events.engine_on = s.engine_on;
     out.events.engine_speed_violation = s.engine_on && (w_e > cm.engine_max_speed_rad_s || w_e < eng.idle_speed());
-    out.events.mg1_speed_violation = std::abs(w_s) > cm.mg1_max_speed_rad_s;
+    out.events.mg1_speed_violation = std::abs(w_s) > cm.mg1_max_speed_rad_s * (1.0 + 1e-9);  // held exactly at the limit is not over it
     out.events.mg2_speed_violation = w_r > mg2.max_speed();
     out.crank_W = p_eng;
     out.motor_electrical_W = m2.electrical_W + m1.electrical_W;
@@ -406,7 +411,7 @@ struct physical_power_split_rules {
     p.mg2_Nm = t_m;
     p.mg2_elec_W = m2.electrical_W;
     p.brakes_W = brakes;
-    p.planetary_check_W = split.sun_Nm * w_s + t_e * w_e + split.ring_Nm * w_r + pg.loss_W(t_e, w_e, w_r);
+    p.planetary_check_W = split.sun_Nm * w_s + t_e * w_e + split.ring_Nm * w_r - pg.loss_W(t_e, w_e, w_r);
 
     auto& f = out.flows;
     f.sources.fuel = fuel;

@@ -156,8 +156,9 @@ struct thesis_series_rules {
       w_e = cm.engine_speed_rad_s * s.battery_V / pt.battery().nominal_voltage();
       t_e = p_eng / w_e;
       thesis_lookup_result look = pt.engine().thesis_efficiency(cm.engine_speed_rad_s, t_e);
-      if (look.efficiency == 0.0) look.efficiency = 0.28;
-      out.events.thesis_fallback = look.flag != thesis_lookup_flag::none;
+      const bool zero_cell = look.efficiency == 0.0;
+      if (zero_cell) look.efficiency = 0.28;  // the callers' replacement for a zero map cell
+      out.events.thesis_fallback = zero_cell || look.flag != thesis_lookup_flag::none;
       eta_e = look.efficiency;
       fuel = p_eng / eta_e;
     }

@@ -107,8 +107,9 @@ inline void print_prius_ranges(std::ostream& os, const report::vehicle_report& v
   os << "Component operating ranges (limits: engine ≤ " << report::fmt(engine_max_rpm, 0) << " rpm, MG1 ±"
      << report::fmt(mg1_max_rpm, 0) << " rpm, MG2 ≤ " << report::fmt(mg2_max_rpm, 0) << " rpm):\n\n"
      << "| cycle | variant | engine rpm max | engine N·m max | MG1 rpm min … max | MG1 N·m min … max | MG2 rpm max | "
-        "MG2 N·m min … max | speed violations s (engine / MG1 / MG2) | energy created by thesis defects kWh |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
+        "MG2 N·m min … max | speed violations s (engine / MG1 / MG2) | energy created by thesis defects kWh | "
+        "time ZEV / assist / levelling s |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < v.runs.size() && i < v.ranges.size(); ++i) {
     const auto& r = v.runs[i];
     auto rg = [&](const char* name) {
@@ -126,7 +127,9 @@ inline void print_prius_ranges(std::ostream& os, const report::vehicle_report& v
        << " | " << report::fmt(mt.min, 1) << " … " << report::fmt(mt.max, 1) << " | "
        << report::fmt(c.engine_speed_violation.seconds, 0) << " / " << report::fmt(c.mg1_speed_violation.seconds, 0)
        << " / " << report::fmt(c.mg2_speed_violation.seconds, 0) << " | "
-       << report::fmt(c.energy_created.energy_J / 3.6e6, 3) << " |\n";
+       << report::fmt(c.energy_created.energy_J / 3.6e6, 3) << " | " << report::fmt(c.mode_zev.seconds, 0) << " / "
+       << report::fmt(c.mode_battery_assist.seconds, 0) << " / " << report::fmt(c.mode_load_levelling.seconds, 0)
+       << " |\n";
   }
   os << "\n";
 }

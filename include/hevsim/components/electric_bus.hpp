@@ -35,4 +35,28 @@ struct electric_bus {
   }
 };
 
+/// Steps the bus and books it into a powertrain step output `out` (any
+/// output with `events`, `flows` and the point's battery fields): a
+/// discharge shortfall is energy the powertrain did not have (unserved), a
+/// charge the pack would not take goes to the friction brakes.
+template <Battery B, class Out>
+battery_output book_bus(const B& battery, battery_state& s, double motors_W, double accessories_W,
+                        double generator_W, double dt_s, Out& out) noexcept {
+  const bus_output bus = electric_bus::step(battery, s, motors_W, accessories_W, generator_W, dt_s);
+  const battery_output& b = bus.battery;
+  out.events.battery_power_limited = b.power_limited;
+  out.events.soc_limited = b.soc_limited;
+  out.events.battery_shortfall_W = bus.shortfall_W + bus.dumped_W;
+  out.flows.sources.unserved += bus.shortfall_W;
+  out.flows.sinks.brakes += bus.dumped_W;
+  out.events.unserved_W = out.flows.sources.unserved;
+  out.flows.sinks.battery_loss = b.loss_W;
+  out.flows.stored.battery = -b.chemical_W;
+  out.point.battery_W = b.terminal_W;
+  out.point.battery_V = b.terminal_V;
+  out.point.battery_A = b.current_A;
+  out.point.soc = s.soc;
+  return b;
+}
+
 }  // namespace hevsim

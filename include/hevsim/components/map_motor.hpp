@@ -118,7 +118,9 @@ class map_motor {
     }
   }
 
-  /// Intermittent motoring torque limit at a speed, N·m (> 0).
+  /// Continuous motoring torque limit at a speed, N·m (> 0).
+  [[nodiscard]] double continuous_max_torque(double speed_rad_s) const noexcept { return max_(speed_rad_s).value; }
+  /// Intermittent motoring torque limit at a speed, N·m (> 0): the envelope the models enforce.
   [[nodiscard]] double max_torque(double speed_rad_s) const noexcept {
     return max_(speed_rad_s).value * d_.overtorque_factor;
   }

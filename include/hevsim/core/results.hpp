@@ -58,6 +58,7 @@ struct step_events {
   bool mg1_speed_violation = false;     ///< generator (MG1) beyond its speed limit
   bool mg2_speed_violation = false;     ///< motor (MG2) beyond its speed limit
   double energy_created_W = 0.0;        ///< thesis defects that create energy (booked as negative losses)
+  int split_mode = -1;                  ///< power split: 0 ZEV, 1 battery assist, 2 load levelling (−1: n/a)
 };
 
 /// Limit counters of a run, named so reports and JSON list them all.
@@ -83,7 +84,10 @@ struct run_counters {
     (limit_counter, engine_speed_violation),
     (limit_counter, mg1_speed_violation),
     (limit_counter, mg2_speed_violation),
-    (limit_counter, energy_created)        ///< W created by a thesis defect; energy in J
+    (limit_counter, energy_created),       ///< W created by a thesis defect; energy in J
+    (limit_counter, mode_zev),             ///< power split: time with the engine off
+    (limit_counter, mode_battery_assist),  ///< power split: engine on, battery discharging
+    (limit_counter, mode_load_levelling)   ///< power split: engine on, battery charging or idle
   );
 
   void record(const step_events& e, double dt_s) noexcept {
@@ -108,6 +112,9 @@ struct run_counters {
     if (e.mg1_speed_violation) mg1_speed_violation.hit(0.0, dt_s);
     if (e.mg2_speed_violation) mg2_speed_violation.hit(0.0, dt_s);
     if (e.energy_created_W > 0.0) energy_created.hit(e.energy_created_W, dt_s, e.energy_created_W * dt_s);
+    if (e.split_mode == 0) mode_zev.hit(0.0, dt_s);
+    if (e.split_mode == 1) mode_battery_assist.hit(0.0, dt_s);
+    if (e.split_mode == 2) mode_load_levelling.hit(0.0, dt_s);
   }
 };
 

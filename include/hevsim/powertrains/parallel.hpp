@@ -102,24 +102,6 @@ inline double regen_limited(double p_w, double v, const parallel_common& cm, dou
   return p_w;
 }
 
-template <Battery B, class Out>
-inline battery_output book_parallel_bus(const B& battery, battery_state& s, double motor_e, double acc, double dt,
-                                        Out& out) noexcept {
-  const bus_output bus = electric_bus::step(battery, s, motor_e, acc, 0.0, dt);
-  const battery_output& b = bus.battery;
-  out.events.battery_power_limited = b.power_limited;
-  out.events.soc_limited = b.soc_limited;
-  out.events.battery_shortfall_W = bus.shortfall_W + bus.dumped_W;
-  out.flows.sources.unserved += bus.shortfall_W;
-  out.flows.sinks.brakes += bus.dumped_W;
-  out.flows.sinks.battery_loss = b.loss_W;
-  out.flows.stored.battery = -b.chemical_W;
-  out.point.battery_W = b.terminal_W;
-  out.point.battery_V = b.terminal_V;
-  out.point.battery_A = b.current_A;
-  out.point.soc = s.soc;
-  return b;
-}
 }  // namespace detail
 
 /// The printed PAR module (thesis-model.md §5.3).
@@ -195,7 +177,7 @@ struct thesis_parallel_rules {
     const double n = s.engine_run_s;
     if (c.cold_start && fuel > 1.0 && n < cold_start_steps) fuel *= 2.0 - n / cold_start_steps;
 
-    detail::book_parallel_bus(pt.battery(), s.battery, mp.electrical_W, acc, c.dt_s, out);
+    book_bus(pt.battery(), s.battery, mp.electrical_W, acc, 0.0, c.dt_s, out);
     pt.controller().update(s.control, s.battery.soc);
 
     out.events.engine_on = fuel > 0.0;
@@ -337,7 +319,7 @@ struct physical_parallel_rules {
     }
     s.engine_speed = is_running(cmd.mode) ? w_s : 0.0;
 
-    detail::book_parallel_bus(pt.battery(), s.battery, mp.electrical_W, acc, c.dt_s, out);
+    book_bus(pt.battery(), s.battery, mp.electrical_W, acc, 0.0, c.dt_s, out);
     pt.controller().update(s.control, s.battery.soc);
     out.flows.sources.unserved += unserved;
     out.events.unserved_W = out.flows.sources.unserved;

@@ -94,26 +94,6 @@ struct power_split_common {
   double mg1_max_speed_rad_s = 5500.0 * units::rpm;
 };
 
-namespace detail {
-template <Battery B>
-inline battery_output book_split_bus(const B& battery, battery_state& s, double machines_e, double acc, double dt,
-                                     power_split_output& out) noexcept {
-  const bus_output bus = electric_bus::step(battery, s, machines_e, acc, 0.0, dt);
-  const battery_output& b = bus.battery;
-  out.events.battery_power_limited = b.power_limited;
-  out.events.soc_limited = b.soc_limited;
-  out.events.battery_shortfall_W = bus.shortfall_W + bus.dumped_W;
-  out.flows.sources.unserved += bus.shortfall_W;
-  out.flows.sinks.brakes += bus.dumped_W;
-  out.flows.sinks.battery_loss = b.loss_W;
-  out.flows.stored.battery = -b.chemical_W;
-  out.point.battery_W = b.terminal_W;
-  out.point.battery_V = b.terminal_V;
-  out.point.battery_A = b.current_A;
-  out.point.soc = s.soc;
-  return b;
-}
-}  // namespace detail
 
 /// The printed PARSER module (thesis-model.md §5.4).
 struct thesis_power_split_rules {
@@ -219,12 +199,14 @@ struct thesis_power_split_rules {
 
     // 7. Bus and battery; next step's charge term.
     const double acc = in_soak ? 0.0 : pt.accessory_W();
-    const battery_output b = detail::book_split_bus(pt.battery(), s.battery, pe_m + p_gen, acc, c.dt_s, out);
+    const battery_output b = book_bus(pt.battery(), s.battery, pe_m + p_gen, acc, 0.0, c.dt_s, out);
     s.charge_W = (charge_target_soc - s.battery.soc) * charge_gain_W;
 
-    out.point.mode = static_cast<double>(p_eng == 0.0      ? split_mode::zev
-                                         : b.terminal_W > 0.0 ? split_mode::battery_assist
-                                                              : split_mode::load_levelling);
+    const split_mode mode = p_eng == 0.0 ? split_mode::zev
+                            : b.terminal_W > 0.0 ? split_mode::battery_assist
+                                                 : split_mode::load_levelling;
+    out.point.mode = static_cast<double>(mode);
+    out.events.split_mode = static_cast<int>(mode);
     out.events.engine_on = fuel > 0.0;
     out.events.engine_speed_violation = p_eng > 0.0 && w_e > cm.engine_max_speed_rad_s;
     out.events.mg1_speed_violation = std::abs(w_s) > cm.mg1_max_speed_rad_s * (1.0 + 1e-9);  // held exactly at the limit is not over it
@@ -245,6 +227,8 @@ struct thesis_power_split_rules {
     p.mg2_elec_W = pe_m;
     p.brakes_W = brakes;
     p.planetary_check_W = p_s + t_c * w_e + split.ring_Nm * w_r - pg.loss_W(t_c, w_e, w_r);
+    HEVSIM_ASSERT(std::abs(p.planetary_check_W) <= 1e-9 * (1.0 + std::abs(p.engine_W) + std::abs(p.mg1_Nm * p.mg1_rad_s)),
+                  "planetary power balance Ps + Pc + Pr = loss");
 
     auto& f = out.flows;
     f.sources.fuel = fuel;
@@ -383,13 +367,15 @@ struct physical_power_split_rules {
     }
 
     const battery_output b =
-        detail::book_split_bus(pt.battery(), s.battery, m2.electrical_W + m1.electrical_W, acc, c.dt_s, out);
+        book_bus(pt.battery(), s.battery, m2.electrical_W + m1.electrical_W, acc, 0.0, c.dt_s, out);
     out.flows.sources.unserved += unserved;
     out.events.unserved_W = out.flows.sources.unserved;
 
-    out.point.mode = static_cast<double>(!s.engine_on         ? split_mode::zev
-                                         : b.terminal_W > 0.0 ? split_mode::battery_assist
-                                                              : split_mode::load_levelling);
+    const split_mode mode = !s.engine_on ? split_mode::zev
+                            : b.terminal_W > 0.0 ? split_mode::battery_assist
+                                                 : split_mode::load_levelling;
+    out.point.mode = static_cast<double>(mode);
+    out.events.split_mode = static_cast<int>(mode);
     out.events.engine_on = s.engine_on;
     out.events.engine_speed_violation = s.engine_on && (w_e > cm.engine_max_speed_rad_s || w_e < eng.idle_speed());
     out.events.mg1_speed_violation = std::abs(w_s) > cm.mg1_max_speed_rad_s * (1.0 + 1e-9);  // held exactly at the limit is not over it
@@ -412,6 +398,8 @@ struct physical_power_split_rules {
     p.mg2_elec_W = m2.electrical_W;
     p.brakes_W = brakes;
     p.planetary_check_W = split.sun_Nm * w_s + t_e * w_e + split.ring_Nm * w_r - pg.loss_W(t_e, w_e, w_r);
+    HEVSIM_ASSERT(std::abs(p.planetary_check_W) <= 1e-9 * (1.0 + std::abs(p.engine_W) + std::abs(p.mg1_Nm * p.mg1_rad_s)),
+                  "planetary power balance Ps + Pc + Pr = loss");
 
     auto& f = out.flows;
     f.sources.fuel = fuel;

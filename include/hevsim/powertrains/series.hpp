@@ -88,31 +88,6 @@ struct series_common {
   fixed_efficiency_generator generator{};
 };
 
-namespace detail {
-/// Steps the bus and books it: a discharge shortfall is energy the
-/// powertrain did not have (unserved), a charge the pack would not take goes
-/// to the friction brakes.
-template <Battery B>
-inline battery_output book_bus(const B& battery, battery_state& s, double motor_e, double acc, double gen_e, double dt,
-                               series_output& out) noexcept {
-  const bus_output bus = electric_bus::step(battery, s, motor_e, acc, gen_e, dt);
-  const battery_output& b = bus.battery;
-  out.events.battery_power_limited = b.power_limited;
-  out.events.soc_limited = b.soc_limited;
-  out.events.battery_shortfall_W = bus.shortfall_W + bus.dumped_W;
-  auto& f = out.flows;
-  f.sources.unserved += bus.shortfall_W;
-  f.sinks.brakes += bus.dumped_W;
-  out.events.unserved_W = f.sources.unserved;
-  f.sinks.battery_loss = b.loss_W;
-  f.stored.battery = -b.chemical_W;
-  out.point.battery_W = b.terminal_W;
-  out.point.battery_V = b.terminal_V;
-  out.point.battery_A = b.current_A;
-  out.point.soc = s.soc;
-  return b;
-}
-}  // namespace detail
 
 /// The printed SER module (thesis-model.md §5.2). Emulates §9 items 1, 4,
 /// 5, 9, 10, 13; the battery beyond Vc²/4R is limited and counted (item 6).
@@ -186,7 +161,7 @@ struct thesis_series_rules {
 
     // 6. Alternator and bus.
     const double gen_e = p_eng * cm.generator.efficiency();
-    const battery_output b = detail::book_bus(pt.battery(), s.battery, mp.electrical_W, acc, gen_e, c.dt_s, out);
+    const battery_output b = book_bus(pt.battery(), s.battery, mp.electrical_W, acc, gen_e, c.dt_s, out);
     s.battery_V = b.terminal_V;
 
     out.events.engine_on = fuel > 0.0;
@@ -318,7 +293,7 @@ struct physical_series_rules {
     const double p_eng = t_e * w_e;
     const double gen_e = p_eng * cm.generator.efficiency();
 
-    const battery_output b = detail::book_bus(pt.battery(), s.battery, mp.electrical_W, acc, gen_e, c.dt_s, out);
+    const battery_output b = book_bus(pt.battery(), s.battery, mp.electrical_W, acc, gen_e, c.dt_s, out);
     s.battery_V = b.terminal_V;
     out.flows.sources.unserved += unserved;
     out.events.unserved_W = out.flows.sources.unserved;

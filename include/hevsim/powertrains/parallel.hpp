@@ -36,6 +36,7 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/units.hpp>
+#include <hevsim/powertrains/hybrid_base.hpp>
 
 namespace hevsim {
 
@@ -361,10 +362,26 @@ struct physical_parallel_rules {
   }
 };
 
+/// Parameters of a parallel powertrain.
+template <class Shift, class Controller, class Rules, class ColdStart>
+struct parallel_params {
+  std::string vehicle_id;
+  vehicle_body body;
+  double accessory_W = 500.0;  ///< on the electric bus, W; >= 0
+  parallel_common common{};
+  Shift shift{};
+  Controller controller{};
+  Rules rules{};
+  ColdStart cold_start{};
+};
+
 /// A parallel hybrid as a type.
 template <class Engine, Battery B, Gearbox G, class Shift, class Controller, class Rules,
           ColdStartModel ColdStart = linear_cold_start, AccelerationScheme Accel = five_point_acceleration>
-class parallel {
+class parallel : public detail::hybrid_base<parallel<Engine, B, G, Shift, Controller, Rules, ColdStart, Accel>,
+                                            parallel_params<Shift, Controller, Rules, ColdStart>, Engine, B, Rules> {
+  using base = detail::hybrid_base<parallel, parallel_params<Shift, Controller, Rules, ColdStart>, Engine, B, Rules>;
+
  public:
   using engine_type = Engine;
   using battery_type = B;
@@ -372,70 +389,34 @@ class parallel {
   using state_type = parallel_state;
   using output_type = parallel_output;
   using acceleration = Accel;
-
-  struct params {
-    std::string vehicle_id;
-    vehicle_body body;
-    double accessory_W = 500.0;  ///< on the electric bus, W; >= 0
-    parallel_common common{};
-    Shift shift{};
-    Controller controller{};
-    Rules rules{};
-    ColdStart cold_start{};
-  };
+  using typename base::params;
 
   /// @throws data_error if a parameter is out of range.
   parallel(params p, Engine engine, map_motor motor, B battery, G gearbox)
-      : p_(std::move(p)), engine_(std::move(engine)), motor_(std::move(motor)), battery_(std::move(battery)),
+      : base(std::move(p), std::move(engine), std::move(battery), "parallel"), motor_(std::move(motor)),
         gearbox_(gearbox) {
-    p_.body.validate();
     gearbox_.validate(units::to_rpm(motor_.max_speed()));
-    auto need = [&](bool ok, const char* f, double v) {
-      if (!ok) throw data_error(detail::concat("parallel '", p_.vehicle_id, "': ", f, " out of range (", v, ")"));
-    };
-    need(p_.accessory_W >= 0.0, "accessory_W", p_.accessory_W);
-    need(p_.common.motor_ratio > 0.0, "motor_ratio", p_.common.motor_ratio);
-    need(p_.common.regen_limit_W >= 0.0, "regen_limit_W", p_.common.regen_limit_W);
-    need(p_.common.min_shaft_speed_rad_s > 0.0, "min_shaft_speed_rad_s", p_.common.min_shaft_speed_rad_s);
-    need(p_.common.initial_soc >= 0.0 && p_.common.initial_soc <= 1.0, "initial_soc", p_.common.initial_soc);
+    const auto& cm = this->p_.common;
+    this->need(cm.motor_ratio > 0.0, "motor_ratio", cm.motor_ratio);
+    this->need(cm.regen_limit_W >= 0.0, "regen_limit_W", cm.regen_limit_W);
+    this->need(cm.min_shaft_speed_rad_s > 0.0, "min_shaft_speed_rad_s", cm.min_shaft_speed_rad_s);
   }
 
   [[nodiscard]] state_type initial_state(const drive_cycle&) const noexcept {
     state_type s;
-    s.battery.soc = p_.common.initial_soc;
+    s.battery.soc = this->p_.common.initial_soc;
     return s;
   }
   [[nodiscard]] output_type step(state_type& s, const drive_cycle& c, std::size_t k) const noexcept {
-    return p_.rules.step(*this, s, c, k);
+    return this->p_.rules.step(*this, s, c, k);
   }
-  [[nodiscard]] double state_of_charge(const state_type& s) const noexcept { return s.battery.soc; }
 
-  [[nodiscard]] reporting_units conventions() const noexcept { return Rules::conventions; }
-  [[nodiscard]] const std::string& vehicle_id() const noexcept { return p_.vehicle_id; }
-  [[nodiscard]] std::string variant_name() const { return Rules::name; }
-  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine_.fuel_J_per_L(); }
-
-  [[nodiscard]] const vehicle_body& body() const noexcept { return p_.body; }
-  [[nodiscard]] const parallel_common& common() const noexcept { return p_.common; }
-  [[nodiscard]] const Engine& engine() const noexcept { return engine_; }
   [[nodiscard]] const map_motor& motor() const noexcept { return motor_; }
-  [[nodiscard]] const B& battery() const noexcept { return battery_; }
   [[nodiscard]] const G& gearbox() const noexcept { return gearbox_; }
-  [[nodiscard]] const Shift& shift() const noexcept { return p_.shift; }
-  [[nodiscard]] const Controller& controller() const noexcept { return p_.controller; }
-  [[nodiscard]] const ColdStart& cold_start() const noexcept { return p_.cold_start; }
-  [[nodiscard]] double accessory_W() const noexcept { return p_.accessory_W; }
-  [[nodiscard]] parallel with_initial_soc(double soc) const {
-    parallel copy = *this;
-    copy.p_.common.initial_soc = soc;
-    return copy;
-  }
+  [[nodiscard]] const Shift& shift() const noexcept { return this->p_.shift; }
 
  private:
-  params p_;
-  Engine engine_;
   map_motor motor_;
-  B battery_;
   G gearbox_;
 };
 

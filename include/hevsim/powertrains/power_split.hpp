@@ -37,6 +37,7 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/units.hpp>
+#include <hevsim/powertrains/hybrid_base.hpp>
 
 namespace hevsim {
 
@@ -418,80 +419,61 @@ struct physical_power_split_rules {
   }
 };
 
+/// Parameters of a power-split powertrain.
+template <class Controller, class Rules, class ColdStart>
+struct power_split_params {
+  std::string vehicle_id;
+  vehicle_body body;
+  double accessory_W = 500.0;  ///< on the bus, W; >= 0
+  power_split_common common{};
+  Controller controller{};
+  Rules rules{};
+  ColdStart cold_start{};
+};
+
 /// A power-split hybrid as a type. `Generator` is MG1: a map_motor (measured)
 /// or a fixed_efficiency_generator (the thesis's alternator).
 template <class Engine, class Generator, Battery B, class Controller, class Rules,
           ColdStartModel ColdStart = linear_cold_start, AccelerationScheme Accel = five_point_acceleration>
-class power_split {
+class power_split
+    : public detail::hybrid_base<power_split<Engine, Generator, B, Controller, Rules, ColdStart, Accel>,
+                                 power_split_params<Controller, Rules, ColdStart>, Engine, B, Rules> {
+  using base = detail::hybrid_base<power_split, power_split_params<Controller, Rules, ColdStart>, Engine, B, Rules>;
+
  public:
   using engine_type = Engine;
   using battery_type = B;
   using state_type = power_split_state;
   using output_type = power_split_output;
   using acceleration = Accel;
-
-  struct params {
-    std::string vehicle_id;
-    vehicle_body body;
-    double accessory_W = 500.0;  ///< on the bus, W; >= 0
-    power_split_common common{};
-    Controller controller{};
-    Rules rules{};
-    ColdStart cold_start{};
-  };
+  using typename base::params;
 
   /// @throws data_error if a parameter is out of range.
   power_split(params p, Engine engine, Generator mg1, map_motor mg2, B battery)
-      : p_(std::move(p)), engine_(std::move(engine)), mg1_(std::move(mg1)), mg2_(std::move(mg2)),
-        battery_(std::move(battery)) {
-    p_.body.validate();
-    p_.common.planetary.validate();
-    auto need = [&](bool ok, const char* f, double v) {
-      if (!ok) throw data_error(detail::concat("power_split '", p_.vehicle_id, "': ", f, " out of range (", v, ")"));
-    };
-    need(p_.accessory_W >= 0.0, "accessory_W", p_.accessory_W);
-    need(p_.common.final_drive_ratio > 0.0, "final_drive_ratio", p_.common.final_drive_ratio);
-    need(p_.common.final_drive_efficiency > 0.0 && p_.common.final_drive_efficiency <= 1.0, "final_drive_efficiency",
-         p_.common.final_drive_efficiency);
-    need(p_.common.initial_soc >= 0.0 && p_.common.initial_soc <= 1.0, "initial_soc", p_.common.initial_soc);
+      : base(std::move(p), std::move(engine), std::move(battery), "power_split"), mg1_(std::move(mg1)),
+        mg2_(std::move(mg2)) {
+    const auto& cm = this->p_.common;
+    cm.planetary.validate();
+    this->need(cm.final_drive_ratio > 0.0, "final_drive_ratio", cm.final_drive_ratio);
+    this->need(cm.final_drive_efficiency > 0.0 && cm.final_drive_efficiency <= 1.0, "final_drive_efficiency",
+               cm.final_drive_efficiency);
   }
 
   [[nodiscard]] state_type initial_state(const drive_cycle&) const noexcept {
     state_type s;
-    s.battery.soc = p_.common.initial_soc;
+    s.battery.soc = this->p_.common.initial_soc;
     return s;
   }
   [[nodiscard]] output_type step(state_type& s, const drive_cycle& c, std::size_t k) const noexcept {
-    return p_.rules.step(*this, s, c, k);
+    return this->p_.rules.step(*this, s, c, k);
   }
-  [[nodiscard]] double state_of_charge(const state_type& s) const noexcept { return s.battery.soc; }
 
-  [[nodiscard]] reporting_units conventions() const noexcept { return Rules::conventions; }
-  [[nodiscard]] const std::string& vehicle_id() const noexcept { return p_.vehicle_id; }
-  [[nodiscard]] std::string variant_name() const { return Rules::name; }
-  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine_.fuel_J_per_L(); }
-
-  [[nodiscard]] const vehicle_body& body() const noexcept { return p_.body; }
-  [[nodiscard]] const power_split_common& common() const noexcept { return p_.common; }
-  [[nodiscard]] const Engine& engine() const noexcept { return engine_; }
   [[nodiscard]] const Generator& generator() const noexcept { return mg1_; }
   [[nodiscard]] const map_motor& motor() const noexcept { return mg2_; }
-  [[nodiscard]] const B& battery() const noexcept { return battery_; }
-  [[nodiscard]] const Controller& controller() const noexcept { return p_.controller; }
-  [[nodiscard]] const ColdStart& cold_start() const noexcept { return p_.cold_start; }
-  [[nodiscard]] double accessory_W() const noexcept { return p_.accessory_W; }
-  [[nodiscard]] power_split with_initial_soc(double soc) const {
-    power_split copy = *this;
-    copy.p_.common.initial_soc = soc;
-    return copy;
-  }
 
  private:
-  params p_;
-  Engine engine_;
   Generator mg1_;
   map_motor mg2_;
-  B battery_;
 };
 
 }  // namespace hevsim

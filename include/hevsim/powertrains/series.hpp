@@ -35,6 +35,7 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/units.hpp>
+#include <hevsim/powertrains/hybrid_base.hpp>
 
 namespace hevsim {
 
@@ -338,11 +339,27 @@ struct physical_series_rules {
   }
 };
 
+/// Parameters of a series powertrain.
+template <class Shift, class Controller, class Rules, class ColdStart>
+struct series_params {
+  std::string vehicle_id;
+  vehicle_body body;
+  double accessory_W = 500.0;  ///< on the electric bus, W; >= 0
+  series_common common{};
+  Shift shift{};
+  Controller controller{};
+  Rules rules{};
+  ColdStart cold_start{};
+};
+
 /// A series hybrid as a type. `Controller` decides the engine's mode
 /// (thermostat, or engine_never_on for EV runs).
 template <class Engine, Battery B, Gearbox G, class Shift, class Controller, class Rules,
           ColdStartModel ColdStart = linear_cold_start, AccelerationScheme Accel = five_point_acceleration>
-class series {
+class series : public detail::hybrid_base<series<Engine, B, G, Shift, Controller, Rules, ColdStart, Accel>,
+                                          series_params<Shift, Controller, Rules, ColdStart>, Engine, B, Rules> {
+  using base = detail::hybrid_base<series, series_params<Shift, Controller, Rules, ColdStart>, Engine, B, Rules>;
+
  public:
   using engine_type = Engine;
   using battery_type = B;
@@ -350,74 +367,37 @@ class series {
   using state_type = series_state;
   using output_type = series_output;
   using acceleration = Accel;
-
-  struct params {
-    std::string vehicle_id;
-    vehicle_body body;
-    double accessory_W = 500.0;   ///< on the electric bus, W; >= 0
-    series_common common{};
-    Shift shift{};
-    Controller controller{};
-    Rules rules{};
-    ColdStart cold_start{};
-  };
+  using typename base::params;
 
   /// @throws data_error if a parameter is out of range.
   series(params p, Engine engine, map_motor motor, B battery, G gearbox)
-      : p_(std::move(p)), engine_(std::move(engine)), motor_(std::move(motor)), battery_(std::move(battery)),
+      : base(std::move(p), std::move(engine), std::move(battery), "series"), motor_(std::move(motor)),
         gearbox_(gearbox) {
-    p_.body.validate();
     gearbox_.validate(units::to_rpm(motor_.max_speed()));
-    p_.common.generator.validate();
-    auto need = [&](bool ok, const char* f, double v) {
-      if (!ok) throw data_error(detail::concat("series '", p_.vehicle_id, "': ", f, " out of range (", v, ")"));
-    };
-    need(p_.accessory_W >= 0.0, "accessory_W", p_.accessory_W);
-    need(p_.common.motor_ratio > 0.0, "motor_ratio", p_.common.motor_ratio);
-    need(p_.common.regen_limit_W >= 0.0, "regen_limit_W", p_.common.regen_limit_W);
-    need(p_.common.engine_power_W >= 0.0, "engine_power_W", p_.common.engine_power_W);
-    need(p_.common.engine_speed_rad_s > 0.0, "engine_speed_rad_s", p_.common.engine_speed_rad_s);
-    need(p_.common.initial_soc >= 0.0 && p_.common.initial_soc <= 1.0, "initial_soc", p_.common.initial_soc);
+    this->p_.common.generator.validate();
+    const auto& cm = this->p_.common;
+    this->need(cm.motor_ratio > 0.0, "motor_ratio", cm.motor_ratio);
+    this->need(cm.regen_limit_W >= 0.0, "regen_limit_W", cm.regen_limit_W);
+    this->need(cm.engine_power_W >= 0.0, "engine_power_W", cm.engine_power_W);
+    this->need(cm.engine_speed_rad_s > 0.0, "engine_speed_rad_s", cm.engine_speed_rad_s);
   }
 
   [[nodiscard]] state_type initial_state(const drive_cycle&) const noexcept {
     state_type s;
-    s.battery.soc = p_.common.initial_soc;
-    s.battery_V = battery_.nominal_voltage();
+    s.battery.soc = this->p_.common.initial_soc;
+    s.battery_V = this->battery_.nominal_voltage();
     return s;
   }
   [[nodiscard]] output_type step(state_type& s, const drive_cycle& c, std::size_t k) const noexcept {
-    return p_.rules.step(*this, s, c, k);
+    return this->p_.rules.step(*this, s, c, k);
   }
-  [[nodiscard]] double state_of_charge(const state_type& s) const noexcept { return s.battery.soc; }
 
-  [[nodiscard]] reporting_units conventions() const noexcept { return Rules::conventions; }
-  [[nodiscard]] const std::string& vehicle_id() const noexcept { return p_.vehicle_id; }
-  [[nodiscard]] std::string variant_name() const { return Rules::name; }
-  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine_.fuel_J_per_L(); }
-
-  [[nodiscard]] const vehicle_body& body() const noexcept { return p_.body; }
-  [[nodiscard]] const series_common& common() const noexcept { return p_.common; }
-  [[nodiscard]] const Engine& engine() const noexcept { return engine_; }
   [[nodiscard]] const map_motor& motor() const noexcept { return motor_; }
-  [[nodiscard]] const B& battery() const noexcept { return battery_; }
   [[nodiscard]] const G& gearbox() const noexcept { return gearbox_; }
-  [[nodiscard]] const Shift& shift() const noexcept { return p_.shift; }
-  [[nodiscard]] const Controller& controller() const noexcept { return p_.controller; }
-  [[nodiscard]] const ColdStart& cold_start() const noexcept { return p_.cold_start; }
-  [[nodiscard]] double accessory_W() const noexcept { return p_.accessory_W; }
-  /// A copy with another initial SoC (for SoC correction runs).
-  [[nodiscard]] series with_initial_soc(double soc) const {
-    series copy = *this;
-    copy.p_.common.initial_soc = soc;
-    return copy;
-  }
+  [[nodiscard]] const Shift& shift() const noexcept { return this->p_.shift; }
 
  private:
-  params p_;
-  Engine engine_;
   map_motor motor_;
-  B battery_;
   G gearbox_;
 };
 

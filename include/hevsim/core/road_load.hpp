@@ -8,6 +8,7 @@
 
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/error.hpp>
+#include <hevsim/core/ledger.hpp>
 
 namespace hevsim {
 
@@ -91,6 +92,16 @@ template <AccelerationScheme Accel>
   d.rolling_W = v > 0.0 ? b.rolling_coefficient * b.mass_kg * b.gravity * cos_t * v : 0.0;
   d.grade_W = b.mass_kg * b.gravity * sin_t * v;
   return d;
+}
+
+/// Books the road's part of a step's flows: drag and rolling resistance as
+/// sinks, kinetic and potential energy as storage. Every rule set calls it,
+/// so the wheel side of every balance is the same.
+inline void book_road_load(energy_accounts& f, const road_demand& d) noexcept {
+  f.sinks.aero = d.aero_W;
+  f.sinks.rolling = d.rolling_W;
+  f.stored.kinetic = d.inertia_W;
+  f.stored.potential = d.grade_W;
 }
 
 }  // namespace hevsim

@@ -181,15 +181,12 @@ struct thesis_conventional_rules {
 
     auto& f = out.flows;
     f.sources.fuel = p_f;
-    f.sinks.aero = d.aero_W;
-    f.sinks.rolling = d.rolling_W;
+    book_road_load(f, d);
     f.sinks.brakes = brakes;
     f.sinks.engine_loss = p_f - p_e;
     f.sinks.final_drive = loss_fd;  // the CVT map includes its final drive
     f.sinks.gearbox = loss - loss_fd;
     f.sinks.accessories = acc;
-    f.stored.kinetic = d.inertia_W;
-    f.stored.potential = d.grade_W;
     return out;
   }
 };
@@ -338,16 +335,13 @@ struct physical_conventional_rules {
     auto& f = out.flows;
     f.sources.fuel = p_f;
     f.sources.unserved = unserved;
-    f.sinks.aero = d.aero_W;
-    f.sinks.rolling = d.rolling_W;
+    book_road_load(f, d);
     f.sinks.brakes = brakes;
     f.sinks.engine_loss = p_f - crank;
     f.sinks.clutch = clutch;
     f.sinks.gearbox = loss_gb;
     f.sinks.final_drive = loss_fd;
     f.sinks.accessories = acc;
-    f.stored.kinetic = d.inertia_W;
-    f.stored.potential = d.grade_W;
     return out;
   }
 };

@@ -201,15 +201,12 @@ struct thesis_parallel_rules {
 
     auto& f = out.flows;
     f.sources.fuel = fuel;
-    f.sinks.aero = d.aero_W;
-    f.sinks.rolling = d.rolling_W;
+    book_road_load(f, d);
     f.sinks.brakes += brakes;
     f.sinks.engine_loss = fuel - p_eng;
     f.sinks.motor_loss = mp.electrical_W - mp.mechanical_W;
     f.sinks.gearbox = mp.mechanical_W + p_eng - p_t;  // = the loss while moving
     f.sinks.accessories = acc;
-    f.stored.kinetic = d.inertia_W;
-    f.stored.potential = d.grade_W;
     return out;
   }
 };
@@ -347,8 +344,7 @@ struct physical_parallel_rules {
 
     auto& f = out.flows;
     f.sources.fuel = fuel;
-    f.sinks.aero = d.aero_W;
-    f.sinks.rolling = d.rolling_W;
+    book_road_load(f, d);
     f.sinks.brakes += brakes;
     f.sinks.engine_loss = fuel - p_eng;
     f.sinks.clutch = slip;
@@ -356,8 +352,6 @@ struct physical_parallel_rules {
     f.sinks.final_drive = loss_fd;
     f.sinks.motor_loss = mp.electrical_W - mp.mechanical_W;
     f.sinks.accessories = acc;
-    f.stored.kinetic = d.inertia_W;
-    f.stored.potential = d.grade_W;
     return out;
   }
 };

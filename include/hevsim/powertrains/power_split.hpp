@@ -233,8 +233,7 @@ struct thesis_power_split_rules {
 
     auto& f = out.flows;
     f.sources.fuel = fuel;
-    f.sinks.aero = d.aero_W;
-    f.sinks.rolling = d.rolling_W;
+    book_road_load(f, d);
     f.sinks.brakes += brakes;
     f.sinks.engine_loss = fuel - p_eng;
     f.sinks.final_drive = t_n * w_r - p_t;   // negative when regenerating: the defect
@@ -242,8 +241,6 @@ struct thesis_power_split_rules {
     f.sinks.motor_loss = pe_m - p_m;
     f.sinks.gearbox = pg.loss_W(t_c, w_e, w_r);
     f.sinks.accessories = acc;
-    f.stored.kinetic = d.inertia_W;
-    f.stored.potential = d.grade_W;
     out.events.energy_created_W = std::max(0.0, -f.sinks.final_drive) + std::max(0.0, -f.sinks.generator_loss);
     return out;
   }
@@ -404,8 +401,7 @@ struct physical_power_split_rules {
 
     auto& f = out.flows;
     f.sources.fuel = fuel;
-    f.sinks.aero = d.aero_W;
-    f.sinks.rolling = d.rolling_W;
+    book_road_load(f, d);
     f.sinks.brakes += brakes;
     f.sinks.engine_loss = fuel - p_eng;
     f.sinks.final_drive = moving ? p_ring - p_w : 0.0;
@@ -413,8 +409,6 @@ struct physical_power_split_rules {
     f.sinks.generator_loss = m1.electrical_W - m1.mechanical_W;
     f.sinks.motor_loss = m2.electrical_W - m2.mechanical_W;
     f.sinks.accessories = acc;
-    f.stored.kinetic = d.inertia_W;
-    f.stored.potential = d.grade_W;
     return out;
   }
 };

@@ -185,16 +185,13 @@ struct thesis_series_rules {
 
     auto& f = out.flows;
     f.sources.fuel = fuel;
-    f.sinks.aero = d.aero_W;
-    f.sinks.rolling = d.rolling_W;
+    book_road_load(f, d);
     f.sinks.brakes += brakes;
     f.sinks.engine_loss = fuel - p_eng;
     f.sinks.generator_loss = p_eng - gen_e;
     f.sinks.motor_loss = mp.electrical_W - mp.mechanical_W;
     f.sinks.gearbox = mp.mechanical_W - p_t;  // = the thesis's loss while moving
     f.sinks.accessories = acc;
-    f.stored.kinetic = d.inertia_W;
-    f.stored.potential = d.grade_W;
     return out;
   }
 };
@@ -320,8 +317,7 @@ struct physical_series_rules {
 
     auto& f = out.flows;
     f.sources.fuel = fuel;
-    f.sinks.aero = d.aero_W;
-    f.sinks.rolling = d.rolling_W;
+    book_road_load(f, d);
     f.sinks.brakes += brakes;
     f.sinks.engine_loss = fuel - p_eng;
     f.sinks.generator_loss = p_eng - gen_e;
@@ -333,8 +329,6 @@ struct physical_series_rules {
       f.sinks.gearbox = dr.gb_loss;
     }
     f.sinks.accessories = acc;
-    f.stored.kinetic = d.inertia_W;
-    f.stored.potential = d.grade_W;
     return out;
   }
 };

@@ -4,6 +4,7 @@ project(hevsim VERSION 0.1.0 LANGUAGES CXX)
 option(HEVSIM_BUILD_TESTS "Build the hevsim tests" ${PROJECT_IS_TOP_LEVEL})
 option(HEVSIM_BUILD_EXAMPLES "Build the hevsim examples" ${PROJECT_IS_TOP_LEVEL})
 option(HEVSIM_BUILD_BENCH "Build the hevsim benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(HEVSIM_BUILD_FUZZ "Build the libFuzzer targets for the loaders (clang only)" OFF)
 option(HEVSIM_WERROR "Treat warnings as errors in hevsim's own tests, examples and benchmarks" OFF)
 
 # Default to an optimised build when hevsim is the main project and nothing was chosen.
@@ -22,6 +23,7 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)  # hevsim::run_sweep
 
 # ---------------------------------------------------------------------------
 # The library: header-only, exported as hevsim::hevsim.
@@ -33,7 +35,7 @@ target_include_directories(hevsim INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(hevsim INTERFACE cxx_std_20)
 target_link_libraries(hevsim INTERFACE
-  Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
+  Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads)
 
 # ---------------------------------------------------------------------------
 # Settings for hevsim's own programs only (never exported).
@@ -97,4 +99,7 @@ if(HEVSIM_BUILD_EXAMPLES)
 endif()
 if(HEVSIM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(HEVSIM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

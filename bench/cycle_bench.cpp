@@ -1,29 +1,32 @@
-// Per-cycle cost of whole vehicles: the thesis vehicles as the examples
-// compose them, on UDDS and HWFET, with the totals-only recorder (the
-// run's result) and with the full per-step trace. Reports µs per cycle
-// (real time per iteration) and steps per second (items processed).
+// Per-cycle cost of whole vehicles: every example vehicle and variant as the
+// examples compose it, on UDDS and HWFET, with the totals-only recorder (the
+// run's result) and with the full per-step trace. Reports real time per
+// cycle and steps per second (items processed).
+//
+// Baselines for the default Passat on the same cycles: the composed vehicle,
+// the same physics as one hand-written loop, and the same composition with
+// engine, gearbox and shift schedule behind virtual interfaces. Before any
+// timing, the program checks that all three give the same numbers and
+// aborts if not.
+//
+//   cycle_bench [--table] [Google Benchmark flags]
 #include <benchmark/benchmark.h>
 
-#include "vehicles/thesis_conventional.hpp"
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "baselines.hpp"
+#include "table_reporter.hpp"
+#include "vehicles.hpp"
 
 namespace {
 
 using namespace hevsim;
 
-const drive_cycle& cycle_named(const std::string& name) {
-  static const drive_cycle udds = report::cycle("udds"), hwfet = report::cycle("hwfet");
-  return name == "udds" ? udds : hwfet;
-}
-
-using default_passat = vehicles::default_conventional<manual_gearbox_5>;
-using thesis_passat = vehicles::thesis_conventional<manual_gearbox_5>;
-
-const engine_map_data& passat_map() {
-  static const engine_map_data d = io::load_engine_map(report::data("maps/advisor_fc_ci67_vw_1p9_tdi.json"));
-  return d;
-}
-
-template <class PT, class Recorder>
+template <class Recorder, class PT>
 void run_cycle(benchmark::State& state, const PT& pt, const drive_cycle& c) {
   for (auto _ : state) {
     Recorder rec;
@@ -33,28 +36,102 @@ void run_cycle(benchmark::State& state, const PT& pt, const drive_cycle& c) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * c.size()));
 }
 
-void BM_Conventional_Default(benchmark::State& state, const std::string& cycle, bool trace) {
-  const auto spec = vehicles::thesis_conventional_vehicles()[0];
-  default_passat::params p{spec.id, spec.body, 500.0, {}, {}, {}};
-  const default_passat pt(p, map_engine<linear_interp>(passat_map(), {800.0 * units::rpm}), thesis_manual_gearbox());
-  if (trace) run_cycle<default_passat, trace_recorder>(state, pt, cycle_named(cycle));
-  else run_cycle<default_passat, no_recorder>(state, pt, cycle_named(cycle));
+template <class PT>
+void register_vehicle(const std::string& name, PT pt, const std::vector<std::shared_ptr<drive_cycle>>& cycles) {
+  auto held = std::make_shared<const PT>(std::move(pt));
+  for (const auto& c : cycles) {
+    benchmark::RegisterBenchmark(("cycle/" + name + "/" + c->name + "/totals").c_str(),
+                                 [held, c](benchmark::State& s) { run_cycle<no_recorder>(s, *held, *c); })
+        ->Unit(benchmark::kMicrosecond)
+        ->Apply(bench::fastest_too);
+    benchmark::RegisterBenchmark(("cycle/" + name + "/" + c->name + "/trace").c_str(),
+                                 [held, c](benchmark::State& s) { run_cycle<trace_recorder>(s, *held, *c); })
+        ->Unit(benchmark::kMicrosecond)
+        ->Apply(bench::fastest_too);
+  }
 }
 
-void BM_Conventional_Thesis(benchmark::State& state, const std::string& cycle, bool trace) {
-  const auto spec = vehicles::thesis_conventional_vehicles()[0];
-  thesis_passat::params p{spec.id, spec.body, 500.0, vehicles::thesis_shift_for(vehicles::box::manual5, 179.8), {}, {}};
-  const thesis_passat pt(p, map_engine<nearest_cell>(passat_map(), {800.0 * units::rpm}), thesis_manual_gearbox());
-  if (trace) run_cycle<thesis_passat, trace_recorder>(state, pt, cycle_named(cycle));
-  else run_cycle<thesis_passat, no_recorder>(state, pt, cycle_named(cycle));
+[[noreturn]] void fail(const std::string& what) {
+  std::fprintf(stderr, "cycle_bench: baseline check failed: %s\n", what.c_str());
+  std::abort();
+}
+
+// Bit-for-bit: the baselines repeat the composed vehicle's arithmetic.
+void expect_same(const char* what, double composed, double baseline) {
+  if (composed != baseline)
+    fail(std::string(what) + ": composed " + std::to_string(composed) + ", baseline " + std::to_string(baseline));
+}
+
+void check_hand_written(const run_result& r, const bench::hand_written_totals& h) {
+  const auto& l = r.ledger;
+  expect_same("fuel_J", r.fuel_J, h.fuel_J);
+  expect_same("unserved_J", l.sources.unserved, h.unserved_J);
+  expect_same("aero_J", l.sinks.aero, h.aero_J);
+  expect_same("rolling_J", l.sinks.rolling, h.rolling_J);
+  expect_same("brakes_J", l.sinks.brakes, h.brakes_J);
+  expect_same("engine_loss_J", l.sinks.engine_loss, h.engine_loss_J);
+  expect_same("clutch_J", l.sinks.clutch, h.clutch_J);
+  expect_same("gearbox_J", l.sinks.gearbox, h.gearbox_J);
+  expect_same("final_drive_J", l.sinks.final_drive, h.final_drive_J);
+  expect_same("accessories_J", l.sinks.accessories, h.accessories_J);
+  expect_same("kinetic_J", l.stored.kinetic, h.kinetic_J);
+  expect_same("potential_J", l.stored.potential, h.potential_J);
+  expect_same("distance_m", r.distance_m, h.distance_m);
+  expect_same("engine_output_J", r.engine_output_J, h.engine_output_J);
+  const auto& n = r.counters;
+  expect_same("shifts", static_cast<double>(n.shifts.steps), static_cast<double>(h.shifts));
+  expect_same("shift reversals", static_cast<double>(n.shift_reversals.steps), static_cast<double>(h.shift_reversals));
+  expect_same("torque limit", static_cast<double>(n.engine_torque_limit.steps), static_cast<double>(h.torque_limited));
+  expect_same("map extrapolated", static_cast<double>(n.engine_map_extrapolated.steps),
+              static_cast<double>(h.map_extrapolated));
+  expect_same("map clamped", static_cast<double>(n.engine_map_clamped.steps), static_cast<double>(h.map_clamped));
+  expect_same("engine on", static_cast<double>(n.engine_on.steps), static_cast<double>(h.engine_on));
+}
+
+void check_virtual(const run_result& r, const run_result& v) {
+  expect_same("fuel_J", r.fuel_J, v.fuel_J);
+  expect_same("distance_m", r.distance_m, v.distance_m);
+  expect_same("engine_output_J", r.engine_output_J, v.engine_output_J);
+  expect_same("total sinks", r.ledger.total_sinks(), v.ledger.total_sinks());
+  expect_same("shifts", static_cast<double>(r.counters.shifts.steps), static_cast<double>(v.counters.shifts.steps));
+}
+
+void register_baselines(const std::vector<std::shared_ptr<drive_cycle>>& cycles) {
+  auto composed = std::make_shared<const vehicles::default_conventional<manual_gearbox_5>>(bench::default_passat());
+  auto hand = std::make_shared<const bench::hand_written_passat>(*composed);
+  auto virt = std::make_shared<const bench::virtual_passat>(*composed);
+  for (const auto& c : cycles) {
+    const run_result r = simulate(*composed, *c);
+    check_hand_written(r, hand->run(*c));
+    check_virtual(r, simulate(*virt, *c));
+    const std::string suffix = "/" + c->name;
+    benchmark::RegisterBenchmark(("baseline/composed" + suffix).c_str(),
+                                 [composed, c](benchmark::State& s) { run_cycle<no_recorder>(s, *composed, *c); })
+        ->Unit(benchmark::kMicrosecond)
+        ->Apply(bench::fastest_too);
+    benchmark::RegisterBenchmark(("baseline/hand_written" + suffix).c_str(),
+                                 [hand, c](benchmark::State& s) {
+                                   for (auto _ : s) {
+                                     const bench::hand_written_totals t = hand->run(*c);
+                                     benchmark::DoNotOptimize(t.fuel_J);
+                                   }
+                                   s.SetItemsProcessed(static_cast<std::int64_t>(s.iterations() * c->size()));
+                                 })
+        ->Unit(benchmark::kMicrosecond)
+        ->Apply(bench::fastest_too);
+    benchmark::RegisterBenchmark(("baseline/virtual" + suffix).c_str(),
+                                 [virt, c](benchmark::State& s) { run_cycle<no_recorder>(s, *virt, *c); })
+        ->Unit(benchmark::kMicrosecond)
+        ->Apply(bench::fastest_too);
+  }
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Conventional_Default, udds_totals, std::string("udds"), false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Conventional_Default, udds_trace, std::string("udds"), true)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Conventional_Default, hwfet_totals, std::string("hwfet"), false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Conventional_Thesis, udds_totals, std::string("udds"), false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Conventional_Thesis, hwfet_totals, std::string("hwfet"), false)->Unit(benchmark::kMicrosecond);
-
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  const std::vector<std::shared_ptr<drive_cycle>> cycles{std::make_shared<drive_cycle>(report::cycle("udds")),
+                                                         std::make_shared<drive_cycle>(report::cycle("hwfet"))};
+  register_baselines(cycles);
+  bench::for_each_vehicle([&](const std::string& name, auto pt) { register_vehicle(name, std::move(pt), cycles); });
+  return bench::run_benchmarks(argc, argv);
+}

@@ -2,8 +2,14 @@
 // thesis's cycles, in the thesis and default variants, next to the thesis's
 // simulated and the published (actual) numbers.
 //
-//   validation_report --out DIR   print the report, write DIR/validation.md and DIR/results.json
+//   validation_report --out DIR [--figure-data DIR2]
+//       print the report, write DIR/validation.md, DIR/results.json and
+//       DIR/labels.json (the spec-sheet vehicles' label figures), and
+//       (with --figure-data) the data the gnuplot scripts in scripts/figures/
+//       draw DIR/figures/*.png from
 //   validation_report --check     run everything, check every balance, write nothing
+#include "common/figures.hpp"
+#include "common/label_report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 #include "vehicles/saturn_transmissions.hpp"
 #include "vehicles/toyota_prius_1997.hpp"
@@ -149,21 +155,29 @@ that range binds, and where the map is left, are counted).
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir;
+  std::string out_dir, figure_data;
   bool check_only = false;
+  const char* usage = " (--out DIR [--figure-data DIR] | --check)\n";
   for (int a = 1; a < argc; ++a) {
     if (std::strcmp(argv[a], "--out") == 0 && a + 1 < argc) out_dir = argv[++a];
+    else if (std::strcmp(argv[a], "--figure-data") == 0 && a + 1 < argc) figure_data = argv[++a];
     else if (std::strcmp(argv[a], "--check") == 0) check_only = true;
     else {
-      std::cerr << "usage: " << argv[0] << " (--out DIR | --check)\n";
+      std::cerr << "usage: " << argv[0] << usage;
       return 2;
     }
   }
   if (out_dir.empty() && !check_only) {
-    std::cerr << "usage: " << argv[0] << " (--out DIR | --check)\n";
+    std::cerr << "usage: " << argv[0] << usage;
     return 2;
   }
   try {
+    if (!figure_data.empty()) {
+      // The figures' operating points and traces are the HWFET runs (thesis ch. 4).
+      figures::write_figure_data(figure_data);
+      report::trace_dir() = figure_data;
+      report::trace_cycles() = {"hwfet"};
+    }
     std::vector<report::vehicle_report> all;
     const auto cycles = vehicles::thesis_cycles();
     for (const auto& spec : vehicles::thesis_conventional_vehicles()) all.push_back(vehicles::run_conventional(spec, cycles));
@@ -182,6 +196,7 @@ int main(int argc, char** argv) {
     std::ostringstream md;
     md << preamble;
     summary(md, all);
+    figures::print_cycle_statistics(md);
     for (std::size_t k = 0; k < all.size(); ++k) {
       const auto& v = all[k];
       if (k == 0) md << "## Conventional vehicles (thesis §4.1)\n\n";
@@ -200,6 +215,8 @@ int main(int argc, char** argv) {
       md << "Runs, limits and balance:\n\n";
       report::print_limits(md, v);
     }
+    const nlohmann::json labels = report::label_section(md);
+    figures::print_figures(md);
     std::cout << md.str();
 
     bool ok = true;
@@ -211,7 +228,8 @@ int main(int argc, char** argv) {
     if (!check_only) {
       std::ofstream(out_dir + "/validation.md") << md.str();
       std::ofstream(out_dir + "/results.json") << records.dump(1) << "\n";
-      std::cerr << "wrote " << out_dir << "/validation.md and " << out_dir << "/results.json\n";
+      std::ofstream(out_dir + "/labels.json") << labels.dump(1) << "\n";
+      std::cerr << "wrote " << out_dir << "/validation.md, results.json and labels.json\n";
     }
     return ok ? 0 : 1;
   } catch (const std::exception& e) {

@@ -17,6 +17,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -127,16 +128,17 @@ inline void print_table(std::ostream& os, const vehicle_report& v, const table_c
   const std::string unit = v.quantity;
   os << "| cycle (" << unit << ") | thesis sim | actual |";
   for (const auto& c : cols.columns) os << " " << c.first << " |";
-  os << " " << cols.vs_thesis << " vs thesis sim | " << cols.vs_actual << " vs actual | " << cols.vs_actual
-     << " vs thesis sim |\n|---|---|---|";
-  for (std::size_t k = 0; k < cols.columns.size() + 3; ++k) os << "---|";
+  os << " thesis sim vs actual | " << cols.vs_thesis << " vs thesis sim | " << cols.vs_thesis << " vs actual | "
+     << cols.vs_actual << " vs actual | " << cols.vs_actual << " vs thesis sim |\n|---|---|---|";
+  for (std::size_t k = 0; k < cols.columns.size() + 5; ++k) os << "---|";
   os << "\n";
   for (const auto& row : v.rows) {
     os << "| " << row.label << " | " << fmt(row.thesis) << " | " << fmt(row.actual) << " |";
     for (const auto& c : cols.columns) os << " " << fmt(v.value(row.cycle, c.second)) << " |";
     const auto t = v.value(row.cycle, cols.vs_thesis), d = v.value(row.cycle, cols.vs_actual);
-    os << " " << fmt_pct(pct(t, row.thesis)) << " | " << fmt_pct(pct(d, row.actual)) << " | "
-       << fmt_pct(pct(d, row.thesis)) << " |\n";
+    os << " " << fmt_pct(pct(row.thesis, row.actual)) << " | " << fmt_pct(pct(t, row.thesis)) << " | "
+       << fmt_pct(pct(t, row.actual)) << " | " << fmt_pct(pct(d, row.actual)) << " | " << fmt_pct(pct(d, row.thesis))
+       << " |\n";
   }
   os << "\n";
 }
@@ -181,13 +183,18 @@ inline std::string& trace_dir() {
   static std::string dir;
   return dir;
 }
+/// The cycles traced when trace_dir() is set (empty: every cycle).
+inline std::set<std::string>& trace_cycles() {
+  static std::set<std::string> names;
+  return names;
+}
 
 /// Runs `pt` on `c` and files the result with its operating ranges (and,
 /// with --trace, the full per-step trace as CSV).
 template <class PT>
 void run_into(vehicle_report& out, const PT& pt, const hevsim::drive_cycle& c, const std::string& variant = {}) {
   const std::string name = variant.empty() ? pt.variant_name() : variant;
-  if (!trace_dir().empty()) {
+  if (!trace_dir().empty() && (trace_cycles().empty() || trace_cycles().count(c.name) != 0)) {
     hevsim::trace_recorder trace;
     const auto r = hevsim::simulate(pt, c, trace);
     std::string file = r.vehicle + "_" + r.cycle + "_" + name + ".csv";

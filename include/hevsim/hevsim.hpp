@@ -4,6 +4,8 @@
 #include <hevsim/version.hpp>
 
 #include <hevsim/core/cycle.hpp>
+#include <hevsim/core/cycle_stats.hpp>
+#include <hevsim/core/limit_policy.hpp>
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/ledger.hpp>
 #include <hevsim/core/recorder.hpp>
@@ -11,6 +13,7 @@
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/simulate.hpp>
 #include <hevsim/core/soc_correction.hpp>
+#include <hevsim/core/sweep.hpp>
 #include <hevsim/core/table.hpp>
 #include <hevsim/core/units.hpp>
 
@@ -39,3 +42,8 @@
 #include <hevsim/io/csv.hpp>
 #include <hevsim/io/cycle_io.hpp>
 #include <hevsim/io/json_data.hpp>
+#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/spec.hpp>
+#include <hevsim/vehicle/builder.hpp>
+#include <hevsim/vehicle/label.hpp>
+#include <hevsim/vehicle/label_run.hpp>

@@ -65,7 +65,7 @@ TEST_CASE("load_cycle: a header without time_s is rejected") {
   CHECK(contains(msg, "time_s"));
 }
 
-TEST_CASE("load_cycle: a non-numeric field is rejected naming the file, line, column and text") {
+TEST_CASE("load_cycle: a non-numeric field is rejected naming the file and line and column and text") {
   // Line 1 header, line 2 "0,0", line 3 "1,abc".
   const std::string msg = load_error("io_non_numeric", "text.csv", "time_s,speed_mps\n0,0\n1,abc\n2,0\n");
   REQUIRE_FALSE(msg.empty());
@@ -207,7 +207,7 @@ TEST_CASE("load_cycle: line numbers count comment and blank lines") {
   CHECK(contains(msg, "line 5"));
 }
 
-TEST_CASE("load_cycle: a valid file loads with its name, key-on and grade columns") {
+TEST_CASE("load_cycle: a valid file loads with its name and key-on and grade columns") {
   const auto dir = hevsim_test::test_dir("io_valid");
   const std::string path = hevsim_test::write_file(
       dir / "mycycle.csv",
@@ -281,7 +281,7 @@ TEST_CASE("load_cycle: a key_on column and a key-on file together are rejected")
   CHECK_THROWS_AS((void)load_cycle(cyc, o), data_error);
 }
 
-TEST_CASE("read_csv: keeps the header, the rows and the line of each row") {
+TEST_CASE("read_csv: keeps the header and the rows and the line of each row") {
   const auto dir = hevsim_test::test_dir("io_read_csv");
   const std::string path = hevsim_test::write_file(dir / "t.csv", "# c\na,b\n\n1,2\n3,4.5\n");
   const hevsim::io::csv_table t = hevsim::io::read_csv(path);

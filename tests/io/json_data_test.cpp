@@ -139,7 +139,7 @@ TEST_CASE("load_engine_map: curves of different lengths are rejected") {
   CHECK(contains(msg, "max_torque_Nm"));
 }
 
-TEST_CASE("load_engine_map: a non-positive LHV, density or displacement is rejected naming the field") {
+TEST_CASE("load_engine_map: a non-positive LHV or density or displacement is rejected naming the field") {
   nlohmann::json j = valid_engine();
   j["fuel_lhv_J_per_g"] = 0.0;
   CHECK(contains(load_error("json_lhv", j), "fuel_lhv_J_per_g"));

@@ -116,10 +116,10 @@ class thesis_battery {
     double nominal_V = 324.0;       ///< > 0
     double capacity_Ah = 13.0;      ///< > 0
     double resistance_ohm = 0.52;   ///< discharge resistance, Ω; > 0
-    double charge_factor = 2.0;     ///< R × this when charging
-    double high_soc_charge_factor = 3.0;  ///< R × this when charging above high_soc
-    double high_soc = 0.8;
-    double soc_min = 0.0;           ///< SoC window the pack is kept in
+    double charge_factor = 2.0;     ///< R × this when charging; > 0
+    double high_soc_charge_factor = 3.0;  ///< R × this when charging above high_soc; > 0
+    double high_soc = 0.8;          ///< [0, 1]
+    double soc_min = 0.0;           ///< SoC window the pack is kept in: 0 <= soc_min < soc_max <= 1
     double soc_max = 1.0;
   };
 
@@ -131,9 +131,12 @@ class thesis_battery {
     need(p_.nominal_V > 0 && std::isfinite(p_.nominal_V), "nominal_V", p_.nominal_V);
     need(p_.capacity_Ah > 0 && std::isfinite(p_.capacity_Ah), "capacity_Ah", p_.capacity_Ah);
     need(p_.resistance_ohm > 0 && std::isfinite(p_.resistance_ohm), "resistance_ohm", p_.resistance_ohm);
-    need(p_.charge_factor > 0, "charge_factor", p_.charge_factor);
-    need(p_.high_soc_charge_factor > 0, "high_soc_charge_factor", p_.high_soc_charge_factor);
-    need(p_.soc_min >= 0 && p_.soc_min < p_.soc_max && p_.soc_max <= 1, "soc window", p_.soc_min);
+    need(p_.charge_factor > 0 && std::isfinite(p_.charge_factor), "charge_factor", p_.charge_factor);
+    need(p_.high_soc_charge_factor > 0 && std::isfinite(p_.high_soc_charge_factor), "high_soc_charge_factor",
+         p_.high_soc_charge_factor);
+    need(p_.high_soc >= 0 && p_.high_soc <= 1, "high_soc", p_.high_soc);
+    need(p_.soc_min >= 0 && p_.soc_min < 1, "soc_min", p_.soc_min);
+    need(p_.soc_max > p_.soc_min && p_.soc_max <= 1, "soc_max (must be above soc_min, at most 1)", p_.soc_max);
   }
 
   /// Open-circuit voltage: (0.91 + 0.18·SoC)·V_nominal.
@@ -164,16 +167,16 @@ class thesis_battery {
 /// Measured module data (ADVISOR Rint model), per module.
 struct battery_module_data {
   std::string id;
-  Eigen::VectorXd soc;                  ///< SoC axis, fraction
-  Eigen::VectorXd temperature_C;        ///< temperature axis, °C
-  Eigen::MatrixXd ocv_V;                ///< (temperature, soc) → V per module
-  Eigen::MatrixXd r_discharge_ohm;      ///< (temperature, soc) → Ω per module
-  Eigen::MatrixXd r_charge_ohm;         ///< (temperature, soc) → Ω per module
-  Eigen::VectorXd capacity_Ah;          ///< by temperature
+  Eigen::VectorXd soc;                  ///< SoC axis, fraction; strictly increasing
+  Eigen::VectorXd temperature_C;        ///< temperature axis, °C; strictly increasing
+  Eigen::MatrixXd ocv_V;                ///< (temperature, soc) → V per module; > 0
+  Eigen::MatrixXd r_discharge_ohm;      ///< (temperature, soc) → Ω per module; > 0
+  Eigen::MatrixXd r_charge_ohm;         ///< (temperature, soc) → Ω per module; > 0
+  Eigen::VectorXd capacity_Ah;          ///< by temperature; > 0
   Eigen::VectorXd coulombic_efficiency; ///< by temperature, (0, 1]
-  double min_voltage_V = 0.0;           ///< per module
-  double max_voltage_V = 0.0;           ///< per module
-  double nominal_voltage_V = 0.0;       ///< per module
+  double min_voltage_V = 0.0;           ///< per module; >= 0
+  double max_voltage_V = 0.0;           ///< per module; > min_voltage_V
+  double nominal_voltage_V = 0.0;       ///< per module; between min_voltage_V and max_voltage_V
 };
 
 /// A pack of measured modules: `series` modules per string, `parallel`
@@ -185,7 +188,7 @@ class rint_battery {
     int series = 1;                 ///< modules per string; >= 1
     int parallel = 1;               ///< strings; >= 1
     double temperature_C = 25.0;    ///< within the data's temperature axis
-    double soc_min = 0.0;
+    double soc_min = 0.0;           ///< SoC window: 0 <= soc_min < soc_max <= 1
     double soc_max = 1.0;
   };
 
@@ -198,7 +201,8 @@ class rint_battery {
     };
     need(p_.series >= 1, "series must be >= 1", p_.series);
     need(p_.parallel >= 1, "parallel must be >= 1", p_.parallel);
-    need(p_.soc_min >= 0 && p_.soc_min < p_.soc_max && p_.soc_max <= 1, "soc window invalid, soc_min", p_.soc_min);
+    need(p_.soc_min >= 0 && p_.soc_min < 1, "soc_min must be in [0, 1)", p_.soc_min);
+    need(p_.soc_max > p_.soc_min && p_.soc_max <= 1, "soc_max must be above soc_min and at most 1", p_.soc_max);
     const axis temp(m.id + ".temperature_C", m.temperature_C);
     need(p_.temperature_C >= temp.front() && p_.temperature_C <= temp.back(), "temperature outside the data",
          p_.temperature_C);
@@ -224,6 +228,8 @@ class rint_battery {
     need(capacity_Ah_ > 0, "capacity must be positive", capacity_Ah_);
     need(coulombic_ > 0 && coulombic_ <= 1, "coulombic efficiency must be in (0, 1]", coulombic_);
     need(m.min_voltage_V >= 0 && m.max_voltage_V > m.min_voltage_V, "voltage limits invalid, max", m.max_voltage_V);
+    need(m.nominal_voltage_V > m.min_voltage_V && m.nominal_voltage_V < m.max_voltage_V,
+         "nominal voltage must lie between the limits, is", m.nominal_voltage_V);
     v_min_ = m.min_voltage_V * p_.series;
     v_max_ = m.max_voltage_V * p_.series;
     v_nom_ = m.nominal_voltage_V * p_.series;

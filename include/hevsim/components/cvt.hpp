@@ -28,9 +28,9 @@ namespace hevsim {
 /// (increasing), input torque[i], input speed[j].
 struct cvt_map_data {
   std::string id;
-  Eigen::VectorXd ratio;        ///< belt (pulley) ratio, input/output speed; increasing
-  Eigen::VectorXd torque_Nm;    ///< input torque
-  Eigen::VectorXd speed_rad_s;  ///< input speed
+  Eigen::VectorXd ratio;        ///< belt (pulley) ratio, input/output speed; strictly increasing
+  Eigen::VectorXd torque_Nm;    ///< input torque; strictly increasing
+  Eigen::VectorXd speed_rad_s;  ///< input speed; strictly increasing
   Eigen::VectorXd efficiency;   ///< flat, (0, 1]
 };
 
@@ -53,12 +53,12 @@ struct cvt_flow {
 class pushbelt_cvt {
  public:
   struct params {
-    double final_drive_ratio = 3.84;  ///< thesis
-    double input_gear_ratio = 1.48;   ///< thesis: planetary ahead of the belt
-    double ratio_min = 0.46;          ///< belt ratio limits
+    double final_drive_ratio = 3.84;  ///< thesis; > 0
+    double input_gear_ratio = 1.48;   ///< thesis: planetary ahead of the belt; > 0
+    double ratio_min = 0.46;          ///< belt ratio limits: 0 < ratio_min < ratio_max, finite
     double ratio_max = 2.6;
-    double tolerance_W = 1e-6;        ///< fixed-point stop: |ΔL| below this
-    int max_iterations = 50;
+    double tolerance_W = 1e-6;        ///< fixed-point stop: |ΔL| below this; > 0
+    int max_iterations = 50;          ///< >= 1
   };
 
   /// @throws data_error naming the map id and field if the table or a
@@ -66,18 +66,19 @@ class pushbelt_cvt {
   pushbelt_cvt(cvt_map_data d, params p) : d_(std::move(d)), p_(p) {
     for (Eigen::Index k = 0; k < d_.efficiency.size(); ++k)
       if (!(d_.efficiency[k] > 0.0 && d_.efficiency[k] <= 1.0))
-        throw data_error(detail::concat("cvt '", d_.id, "': efficiency at flat index ", k, " is ", d_.efficiency[k],
+        throw data_error(detail::concat("pushbelt_cvt '", d_.id, "': efficiency at flat index ", k, " is ", d_.efficiency[k],
                                         ", outside (0, 1]"));
     eff_ = table3d<linear_interp>(d_.id + ".efficiency", axis(d_.id + ".ratio", d_.ratio),
                                   axis(d_.id + ".torque_Nm", d_.torque_Nm), axis(d_.id + ".speed_rad_s", d_.speed_rad_s),
                                   d_.efficiency);
     auto need = [&](bool ok, const char* f, double v) {
-      if (!ok) throw data_error(detail::concat("cvt '", d_.id, "': ", f, " out of range (", v, ")"));
+      if (!ok) throw data_error(detail::concat("pushbelt_cvt '", d_.id, "': params.", f, " out of range (", v, ")"));
     };
-    need(p_.final_drive_ratio > 0, "final_drive_ratio", p_.final_drive_ratio);
-    need(p_.input_gear_ratio > 0, "input_gear_ratio", p_.input_gear_ratio);
+    need(p_.final_drive_ratio > 0 && std::isfinite(p_.final_drive_ratio), "final_drive_ratio", p_.final_drive_ratio);
+    need(p_.input_gear_ratio > 0 && std::isfinite(p_.input_gear_ratio), "input_gear_ratio", p_.input_gear_ratio);
     need(p_.ratio_min > 0 && p_.ratio_min < p_.ratio_max, "ratio_min", p_.ratio_min);
-    need(p_.tolerance_W > 0, "tolerance_W", p_.tolerance_W);
+    need(std::isfinite(p_.ratio_max), "ratio_max", p_.ratio_max);
+    need(p_.tolerance_W > 0 && std::isfinite(p_.tolerance_W), "tolerance_W", p_.tolerance_W);
     need(p_.max_iterations >= 1, "max_iterations", p_.max_iterations);
   }
 

@@ -18,11 +18,11 @@ struct engine_map_data {
   std::string id;                    ///< e.g. "advisor_fc_si95_saturn_1p9_dohc"
   std::string fuel;                  ///< "gasoline", "diesel", ...
   double displacement_L = 0.0;       ///< > 0
-  Eigen::VectorXd speed_rad_s;       ///< map speed axis, rad/s
-  Eigen::VectorXd torque_Nm;         ///< map torque axis, N·m (brake torque)
+  Eigen::VectorXd speed_rad_s;       ///< map speed axis, rad/s; >= 0, strictly increasing
+  Eigen::VectorXd torque_Nm;         ///< map torque axis, N·m (brake torque); strictly increasing
   Eigen::MatrixXd fuel_rate_g_per_s; ///< fuel mass rate, g/s; >= 0
-  Eigen::VectorXd curve_speed_rad_s; ///< speed axis of the two curves below, rad/s
-  Eigen::VectorXd max_torque_Nm;     ///< full-load (wide-open-throttle) torque, N·m
+  Eigen::VectorXd curve_speed_rad_s; ///< speed axis of the two curves below, rad/s; strictly increasing
+  Eigen::VectorXd max_torque_Nm;     ///< full-load (wide-open-throttle) torque, N·m; > 0
   Eigen::VectorXd closed_throttle_torque_Nm;  ///< motoring torque with fuel cut, N·m; <= 0
   double lhv_J_per_g = 0.0;          ///< lower heating value, J/g; > 0
   double density_g_per_L = 0.0;      ///< fuel density, g/L; > 0

@@ -47,7 +47,7 @@ class map_engine {
   map_engine(engine_map_data data, params p) : data_(std::move(data)), p_(p) {
     const std::string& id = data_.id;
     auto need = [&](bool ok, const char* what, double v) {
-      if (!ok) throw data_error(detail::concat("engine '", id, "': ", what, " (", v, ")"));
+      if (!ok) throw data_error(detail::concat("map_engine '", id, "': ", what, " (", v, ")"));
     };
     need(data_.displacement_L > 0.0 && std::isfinite(data_.displacement_L), "displacement_L must be positive",
          data_.displacement_L);
@@ -55,11 +55,13 @@ class map_engine {
          data_.lhv_J_per_g);
     need(data_.density_g_per_L > 0.0 && std::isfinite(data_.density_g_per_L),
          "fuel_density_g_per_L must be positive", data_.density_g_per_L);
-    need(p_.idle_speed_rad_s > 0.0 && std::isfinite(p_.idle_speed_rad_s), "idle speed must be positive",
+    need(p_.idle_speed_rad_s > 0.0 && std::isfinite(p_.idle_speed_rad_s), "params.idle_speed_rad_s must be positive",
          p_.idle_speed_rad_s);
     for (Eigen::Index k = 0; k < data_.fuel_rate_g_per_s.size(); ++k)
       need(data_.fuel_rate_g_per_s.data()[k] >= 0.0, "fuel_rate_g_per_s must be >= 0, flat index has",
            data_.fuel_rate_g_per_s.data()[k]);
+    for (Eigen::Index k = 0; k < data_.speed_rad_s.size(); ++k)
+      need(data_.speed_rad_s[k] >= 0.0, "speed_rad_s must be >= 0, a point is", data_.speed_rad_s[k]);
     need(data_.torque_Nm.size() >= 2 && data_.torque_Nm[0] > 0.0, "torque axis must start above 0 N·m, starts at",
          data_.torque_Nm.size() ? data_.torque_Nm[0] : 0.0);
 

@@ -22,13 +22,13 @@ namespace hevsim {
 /// Measured machine data. Orientation: table(i, j) at torque_Nm[i], speed_rad_s[j].
 struct motor_map_data {
   std::string id;
-  Eigen::VectorXd speed_rad_s;              ///< >= 0
-  Eigen::VectorXd torque_Nm;                ///< negative rows = generating
+  Eigen::VectorXd speed_rad_s;              ///< strictly increasing (negative: running backwards, as MG1 does)
+  Eigen::VectorXd torque_Nm;                ///< strictly increasing; negative rows = generating
   Eigen::MatrixXd efficiency;               ///< motor + controller, (0, 1]
   std::optional<Eigen::MatrixXd> electrical_input_W;  ///< DC power, W (< 0 returned to the bus)
-  Eigen::VectorXd curve_speed_rad_s;        ///< speed axis of the envelopes
+  Eigen::VectorXd curve_speed_rad_s;        ///< speed axis of the envelopes; strictly increasing
   Eigen::VectorXd max_torque_Nm;            ///< continuous motoring envelope, N·m (> 0)
-  Eigen::VectorXd max_regen_torque_Nm;      ///< generating envelope, N·m (< 0)
+  Eigen::VectorXd max_regen_torque_Nm;      ///< generating envelope, N·m (<= 0)
   double overtorque_factor = 1.0;           ///< intermittent / continuous, >= 1
   std::vector<std::string> assumptions;     ///< what the loader filled in, in words
 };
@@ -76,20 +76,25 @@ class map_motor {
     for (Eigen::Index k = 0; k < d_.efficiency.size(); ++k) {
       const double e = d_.efficiency.data()[k];
       if (!(e > 0.0 && e <= 1.0))
-        throw data_error(detail::concat("motor '", id, "': efficiency at flat index ", k, " is ", e,
+        throw data_error(detail::concat("map_motor '", id, "': efficiency at flat index ", k, " is ", e,
                                         ", outside (0, 1]"));
     }
     if (d_.electrical_input_W) elec_ = table2d<linear_interp>(id + ".electrical_input_W", t, w, *d_.electrical_input_W);
     const axis cw(id + ".curve_speed_rad_s", d_.curve_speed_rad_s);
     max_ = table1d<linear_interp>(id + ".max_torque_Nm", cw, d_.max_torque_Nm);
     regen_ = table1d<linear_interp>(id + ".max_regen_torque_Nm", cw, d_.max_regen_torque_Nm);
+    for (Eigen::Index k = 0; k < d_.max_torque_Nm.size(); ++k)
+      if (!(d_.max_torque_Nm[k] > 0.0 && d_.max_regen_torque_Nm[k] <= 0.0))
+        throw data_error(detail::concat("map_motor '", id, "': at envelope point ", k, " max_torque_Nm must be > 0 and "
+                                        "max_regen_torque_Nm <= 0, are ", d_.max_torque_Nm[k], " and ",
+                                        d_.max_regen_torque_Nm[k]));
     if (!(d_.overtorque_factor >= 1.0))
-      throw data_error(detail::concat("motor '", id, "': overtorque_factor must be >= 1, is ", d_.overtorque_factor));
+      throw data_error(detail::concat("map_motor '", id, "': overtorque_factor must be >= 1, is ", d_.overtorque_factor));
     // The motoring half for the thesis look-up: rows with T > 0.
     Eigen::Index first = 0;
     while (first < d_.torque_Nm.size() && !(d_.torque_Nm[first] > 0.0)) ++first;
     if (d_.torque_Nm.size() - first < 2)
-      throw data_error(detail::concat("motor '", id, "': needs at least 2 positive-torque rows"));
+      throw data_error(detail::concat("map_motor '", id, "': needs at least 2 positive-torque rows"));
     pos_torque_ = d_.torque_Nm.tail(d_.torque_Nm.size() - first);
     pos_eff_ = d_.efficiency.bottomRows(d_.torque_Nm.size() - first);
   }
@@ -151,9 +156,11 @@ struct fixed_efficiency_generator {
   [[nodiscard]] constexpr double efficiency() const noexcept { return alternator * coupling * rectifier; }
   /// @throws data_error if an efficiency is outside (0, 1].
   void validate() const {
-    for (double e : {alternator, coupling, rectifier})
+    const std::pair<const char*, double> parts[] = {{"alternator", alternator}, {"coupling", coupling},
+                                                    {"rectifier", rectifier}};
+    for (const auto& [name, e] : parts)
       if (!(e > 0.0 && e <= 1.0))
-        throw data_error(detail::concat("fixed_efficiency_generator: efficiency ", e, " outside (0, 1]"));
+        throw data_error(detail::concat("fixed_efficiency_generator: ", name, " efficiency ", e, " outside (0, 1]"));
   }
 };
 

@@ -124,28 +124,30 @@ struct least_power_gear {
       bool feasible;
       double power_W;
     };
+    // Each gear is evaluated once, with one look-up of each torque limit.
     auto evaluate = [&](std::size_t g) {
       const double w_in = gb.input_speed(g, q.wheel_speed);
       const double eta = gb.gear_efficiency(g, w_in) * gb.final_drive_efficiency;
       const double p_in = q.output_power_W >= 0.0 ? q.output_power_W / eta : q.output_power_W * eta;
       const double w = w_in * machine_ratio, t = p_in / w;
-      const bool ok = w <= m.max_speed() && t <= m.max_torque(w) && t >= m.min_torque(w);
-      const double tc = t > m.max_torque(w) ? m.max_torque(w) : (t < m.min_torque(w) ? m.min_torque(w) : t);
-      return option{ok, w <= m.max_speed() ? m.run(w, tc).electrical_W : 1e300};
+      if (!(w <= m.max_speed())) return option{false, 1e300};
+      const double t_max = m.max_torque(w), t_min = m.min_torque(w);
+      const double tc = t > t_max ? t_max : (t < t_min ? t_min : t);
+      return option{t <= t_max && t >= t_min, m.run(w, tc).electrical_W};
     };
+    const option cur = evaluate(q.gear);
+    if (cur.feasible && q.since_shift_s < dwell_s) return q.gear;  // no need to look at the others
     std::size_t best = 0;
     option best_opt{false, 1e300};
     for (std::size_t g = 1; g <= G::gear_count; ++g) {
-      const option o = evaluate(g);
+      const option o = g == q.gear ? cur : evaluate(g);
       // A feasible gear beats any infeasible one; then the lower power wins.
       if ((o.feasible && !best_opt.feasible) || (o.feasible == best_opt.feasible && o.power_W < best_opt.power_W)) {
         best = g;
         best_opt = o;
       }
     }
-    const option cur = evaluate(q.gear);
-    if (cur.feasible && (q.since_shift_s < dwell_s || !(best_opt.power_W < cur.power_W - min_gain * std::abs(cur.power_W))))
-      return q.gear;
+    if (cur.feasible && !(best_opt.power_W < cur.power_W - min_gain * std::abs(cur.power_W))) return q.gear;
     return best;
   }
 };

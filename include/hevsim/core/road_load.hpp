@@ -5,6 +5,7 @@
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <optional>
 
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/error.hpp>
@@ -12,7 +13,31 @@
 
 namespace hevsim {
 
+/// Road load as a coast-down (EPA "target") curve F(V) = A + B·V + C·V², in SI.
+/// A stands for the speed-independent part (mostly tyre rolling resistance),
+/// C for the quadratic part (mostly aerodynamic drag), B for what grows
+/// linearly with speed (tyre and driveline spin losses).
+struct coastdown_coefficients {
+  double a_N = 0.0;           ///< A, N; >= 0
+  double b_N_per_mps = 0.0;   ///< B, N/(m/s); finite (published B values can be slightly negative)
+  double c_N_per_mps2 = 0.0;  ///< C, N/(m/s)²; >= 0
+
+  /// From the EPA's published units: A in lbf, B in lbf/mph, C in lbf/mph².
+  [[nodiscard]] static constexpr coastdown_coefficients from_lbf_mph(double a_lbf, double b_lbf_per_mph,
+                                                                     double c_lbf_per_mph2) noexcept {
+    constexpr double lbf = 4.4482216152605;  // N
+    constexpr double mph = 0.44704;          // m/s
+    return {a_lbf * lbf, b_lbf_per_mph * lbf / mph, c_lbf_per_mph2 * lbf / (mph * mph)};
+  }
+  /// Road-load force at speed V (m/s) on the level, N.
+  [[nodiscard]] constexpr double force_N(double v_mps) const noexcept {
+    return a_N + b_N_per_mps * v_mps + c_N_per_mps2 * v_mps * v_mps;
+  }
+};
+
 /// The body a powertrain drives: mass, drag, rolling resistance, wheels.
+/// Road load is either Cd·A and Crr (the default) or, when `coastdown` is
+/// set, the A/B/C curve, which then replaces Cd, A and Crr.
 struct vehicle_body {
   double mass_kg = 0.0;             ///< test mass, kg; > 0
   double drag_coefficient = 0.0;    ///< Cd; >= 0
@@ -21,6 +46,9 @@ struct vehicle_body {
   double wheel_radius_m = 0.33;     ///< rolling radius, m; > 0 (thesis: 0.66 m tyre diameter)
   double air_density = 1.2;         ///< ρ, kg/m³; > 0
   double gravity = 9.81;            ///< g, m/s²; > 0
+  /// A/B/C road load; when set, drag_coefficient, frontal_area_m2 and
+  /// rolling_coefficient are not used.
+  std::optional<coastdown_coefficients> coastdown{};
 
   /// @throws data_error naming the field and value if a parameter is out of its domain.
   void validate() const {
@@ -34,8 +62,35 @@ struct vehicle_body {
     need(std::isfinite(wheel_radius_m) && wheel_radius_m > 0, "wheel_radius_m", wheel_radius_m);
     need(std::isfinite(air_density) && air_density > 0, "air_density", air_density);
     need(std::isfinite(gravity) && gravity > 0, "gravity", gravity);
+    if (coastdown) {
+      need(std::isfinite(coastdown->a_N) && coastdown->a_N >= 0, "coastdown.a_N", coastdown->a_N);
+      need(std::isfinite(coastdown->b_N_per_mps), "coastdown.b_N_per_mps", coastdown->b_N_per_mps);
+      need(std::isfinite(coastdown->c_N_per_mps2) && coastdown->c_N_per_mps2 >= 0, "coastdown.c_N_per_mps2",
+           coastdown->c_N_per_mps2);
+    }
   }
 };
+
+/// The A/B/C curve of a Cd·A/Crr body: A = Crr·m·g, B = 0, C = ½·ρ·Cd·A.
+[[nodiscard]] inline coastdown_coefficients coastdown_of(const vehicle_body& b) noexcept {
+  return {b.rolling_coefficient * b.mass_kg * b.gravity, 0.0,
+          0.5 * b.air_density * b.drag_coefficient * b.frontal_area_m2};
+}
+
+/// Cd·A and Crr that match an A/B/C curve's A and C terms.
+struct drag_and_rolling {
+  double drag_area_m2;          ///< Cd·A = 2C/ρ, m²
+  double rolling_coefficient;   ///< Crr = A/(m·g)
+  double dropped_b_N_per_mps;   ///< B: the Cd·A/Crr form has no linear term, so it is left out (and reported here)
+};
+
+/// Crr = A/(m·g), Cd·A = 2C/ρ. B has no Cd·A/Crr counterpart and is dropped;
+/// the caller sees it in `dropped_b_N_per_mps` (at speed V it is a force B·V
+/// the converted body no longer has). Mass, ρ and g are those of `b`.
+[[nodiscard]] inline drag_and_rolling drag_and_rolling_of(const coastdown_coefficients& c,
+                                                          const vehicle_body& b) noexcept {
+  return {2.0 * c.c_N_per_mps2 / b.air_density, c.a_N / (b.mass_kg * b.gravity), c.b_N_per_mps};
+}
 
 /// Acceleration scheme (thesis §3): the fourth-order central difference
 /// a = (V[k−2] − 8V[k−1] + 8V[k+1] − V[k+2]) / (12 dt), a one-sided
@@ -69,8 +124,8 @@ struct road_demand {
   double accel_mps2;      ///< acceleration estimate, m/s²
   double wheel_speed;     ///< wheel angular speed, rad/s
   double inertia_W;       ///< m·a·V: power into kinetic energy, W
-  double aero_W;          ///< ½ρ·Cd·A·V³, W
-  double rolling_W;       ///< μ·m·g·cosθ·V, W
+  double aero_W;          ///< ½ρ·Cd·A·V³, or C·V³ with A/B/C road load, W
+  double rolling_W;       ///< μ·m·g·cosθ·V, or (A·cosθ + B·V)·V with A/B/C road load, W
   double grade_W;         ///< m·g·sinθ·V: power into potential energy, W
   [[nodiscard]] double wheel_W() const noexcept { return inertia_W + aero_W + rolling_W + grade_W; }
 };
@@ -88,15 +143,24 @@ template <AccelerationScheme Accel>
   d.accel_mps2 = a;
   d.wheel_speed = v / b.wheel_radius_m;
   d.inertia_W = b.mass_kg * a * v;
-  d.aero_W = 0.5 * b.air_density * b.drag_coefficient * b.frontal_area_m2 * v * v * v;
-  d.rolling_W = v > 0.0 ? b.rolling_coefficient * b.mass_kg * b.gravity * cos_t * v : 0.0;
+  if (b.coastdown) {
+    // A scales with the normal force like Crr does; B·V is a speed-dependent
+    // tyre and driveline loss, so it is booked with rolling resistance.
+    const coastdown_coefficients& r = *b.coastdown;
+    d.aero_W = r.c_N_per_mps2 * v * v * v;
+    d.rolling_W = v > 0.0 ? (r.a_N * cos_t + r.b_N_per_mps * v) * v : 0.0;
+  } else {
+    d.aero_W = 0.5 * b.air_density * b.drag_coefficient * b.frontal_area_m2 * v * v * v;
+    d.rolling_W = v > 0.0 ? b.rolling_coefficient * b.mass_kg * b.gravity * cos_t * v : 0.0;
+  }
   d.grade_W = b.mass_kg * b.gravity * sin_t * v;
   return d;
 }
 
 /// Books the road's part of a step's flows: drag and rolling resistance as
 /// sinks, kinetic and potential energy as storage. Every rule set calls it,
-/// so the wheel side of every balance is the same.
+/// so the wheel side of every balance is the same. With A/B/C road load the
+/// C term is `aero` and the A and B terms are `rolling`.
 inline void book_road_load(energy_accounts& f, const road_demand& d) noexcept {
   f.sinks.aero = d.aero_W;
   f.sinks.rolling = d.rolling_W;

@@ -34,9 +34,41 @@ concept Powertrain = requires(const P& p, typename P::state_type& s, const drive
   { out.crank_W } -> std::convertible_to<double>;
 };
 
+namespace detail {
+/// The step loop of simulate(): returns the final state and writes the
+/// run's totals into `r`. Flattened (every call inside is inlined) so that the
+/// compiler sees the whole step at once, keeps the step output in registers
+/// and drops what the recorder never reads; the state and the totals are
+/// locals so that no store to them can alias the cycle or the powertrain.
+template <class P, class Recorder>
+[[gnu::flatten]] typename P::state_type run_steps(const P& pt, const drive_cycle& c, Recorder& rec, run_result& r) {
+  typename P::state_type s = pt.initial_state(c);
+  energy_ledger ledger{};
+  run_counters counters{};
+  double engine_output_J = 0.0, distance_m = 0.0, motor_electrical_J = 0.0;
+  const double dt = c.dt_s;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const typename P::output_type out = pt.step(s, c, k);
+    ledger.add(out.flows, dt);
+    counters.record(out.events, dt);
+    engine_output_J += std::max(0.0, out.crank_W) * dt;
+    distance_m += c.speed_mps[k] * dt;
+    if constexpr (requires { out.motor_electrical_W; }) motor_electrical_J += out.motor_electrical_W * dt;
+    rec.record(c, k, out);
+  }
+  r.ledger = ledger;
+  r.counters = counters;
+  r.engine_output_J = engine_output_J;
+  r.distance_m = distance_m;
+  r.motor_electrical_J = motor_electrical_J;
+  return s;
+}
+}  // namespace detail
+
 /// Runs `pt` over every sample of `c`.
 /// @throws data_error if the cycle is invalid (see drive_cycle::validate);
-/// nothing inside the loop throws.
+/// inside the loop only the recorder may throw (`fail_on_limits` throws
+/// `run_failed` at the first limited step).
 template <Powertrain P, class Recorder = no_recorder>
 [[nodiscard]] run_result simulate(const P& pt, const drive_cycle& c, Recorder&& rec = Recorder{}) {
   c.validate();
@@ -47,17 +79,7 @@ template <Powertrain P, class Recorder = no_recorder>
   r.conventions = pt.conventions();
   r.duration_s = c.duration_s();
   rec.begin(c);
-  typename P::state_type s = pt.initial_state(c);
-  const double dt = c.dt_s;
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const typename P::output_type out = pt.step(s, c, k);
-    r.ledger.add(out.flows, dt);
-    r.counters.record(out.events, dt);
-    r.engine_output_J += std::max(0.0, out.crank_W) * dt;
-    r.distance_m += c.speed_mps[k] * dt;
-    if constexpr (requires { out.motor_electrical_W; }) r.motor_electrical_J += out.motor_electrical_W * dt;
-    rec.record(c, k, out);
-  }
+  const typename P::state_type s = detail::run_steps(pt, c, rec, r);
   if constexpr (requires { pt.state_of_charge(s); }) {
     r.initial_soc = pt.state_of_charge(pt.initial_state(c));
     r.final_soc = pt.state_of_charge(s);

@@ -67,6 +67,7 @@ class axis {
       if (!(x_[k] < x_[k + 1]))
         throw data_error(detail::concat("axis '", name_, "': not strictly increasing at index ", k + 1,
                                         " (", x_[k], " then ", x_[k + 1], ")"));
+    intervals_per_unit_ = static_cast<double>(x_.size() - 1) / (back() - front());
   }
 
   [[nodiscard]] Eigen::Index size() const noexcept { return x_.size(); }
@@ -89,10 +90,8 @@ class axis {
       const double t = ext_ == extrapolation::linear ? (x - p[n - 2]) / (p[n - 1] - p[n - 2]) : 1.0;
       return {n - 2, t, true};
     }
-    // First point greater than x; x == back() lands in the last interval.
-    const Eigen::Index hi = std::min<Eigen::Index>(std::upper_bound(p, p + n, x) - p, n - 1);
-    const Eigen::Index lo = hi - 1;
-    return {lo, (x - p[lo]) / (p[hi] - p[lo]), false};
+    const Eigen::Index lo = interval(x);
+    return {lo, (x - p[lo]) / (p[lo + 1] - p[lo]), false};
   }
 
   /// Index of the nearest point, by the midpoints between points (a query
@@ -104,9 +103,31 @@ class axis {
   }
 
  private:
+  /// The interval [lo, lo+1] with x[lo] <= x < x[lo+1] (x == back() lands in
+  /// the last one), for x inside the axis. Map axes are nearly evenly spaced,
+  /// so the interval is guessed from the mean spacing, then moved at most one
+  /// interval either way; only a guess further off pays for the bisection.
+  /// The answer is the same either way.
+  [[nodiscard]] Eigen::Index interval(double x) const noexcept {
+    const Eigen::Index last = x_.size() - 2;  // the last interval
+    const double* p = x_.data();
+    auto above = [&](Eigen::Index i) { return i < last && x >= p[i + 1]; };  // x beyond interval i
+    const double from_spacing = (x - p[0]) * intervals_per_unit_;  // NaN or inf only on a degenerate axis
+    const Eigen::Index guess = from_spacing < static_cast<double>(last) ? static_cast<Eigen::Index>(from_spacing) : last;
+    if (x < p[guess]) {
+      if (x >= p[guess - 1]) return guess - 1;  // guess > 0 here, as x >= p[0]
+    } else if (!above(guess)) {
+      return guess;
+    } else if (!above(guess + 1)) {
+      return guess + 1;
+    }
+    return std::min<Eigen::Index>(std::upper_bound(p, p + last + 2, x) - p, last + 1) - 1;
+  }
+
   std::string name_;
   Eigen::VectorXd x_;
   extrapolation ext_ = extrapolation::clamp;
+  double intervals_per_unit_ = 0.0;  ///< (size − 1) / (back − front), for the first guess
 };
 
 namespace detail {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@ namespace hevsim::io {
 
 /// A numeric CSV file: its header names and rows of finite numbers.
 struct csv_table {
-  std::string path;
+  std::string path;  ///< the file, or the display name given for a stream
   std::vector<std::string> header;
   std::vector<std::vector<double>> rows;
   std::vector<std::size_t> line_of_row;  ///< 1-based file line of each row
@@ -50,57 +51,80 @@ inline std::vector<std::string> split(const std::string& line) {
   out.push_back(trim(cur));
   return out;
 }
+/// Offending text for a message, quoted and cut short: a damaged file can
+/// hold a "field" of megabytes.
+inline std::string quoted(const std::string& text) {
+  constexpr std::size_t max_chars = 40;
+  return text.size() <= max_chars ? "'" + text + "'" : "'" + text.substr(0, max_chars) + "...'";
+}
+/// The field as a finite number, or false.
+inline bool parse_finite(const std::string& txt, double& v) {
+  if (txt.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtod(txt.c_str(), &end);
+  return end == txt.c_str() + txt.size() && errno != ERANGE && std::isfinite(v);
+}
 }  // namespace detail
 
-/// Reads a CSV file whose first non-comment line is a header. Lines that
+/// Reads CSV text whose first non-comment line is a header; `source` names
+/// the text in messages (a file path, or any display name). Lines that
 /// start with '#' are comments; blank lines are skipped.
-/// @throws data_error if the file cannot be read, is empty, has an empty or
-/// duplicated header name, a row with a different number of fields than the
-/// header, or a field that is not a finite number (naming file, line, column
-/// and the text).
-[[nodiscard]] inline csv_table read_csv(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw data_error(hevsim::detail::concat(path, ": cannot open file"));
+/// @throws data_error if the text is empty, the header has an empty or
+/// duplicated name or is a row of numbers (no header), a row has a
+/// different number of fields than the header, or a field is not a finite
+/// number (naming the source, line, column and the text).
+[[nodiscard]] inline csv_table read_csv(std::istream& in, const std::string& source) {
+  using hevsim::detail::concat;
   csv_table t;
-  t.path = path;
+  t.path = source;
   std::string line;
   std::size_t n = 0;
-  while (std::getline(f, line)) {
+  while (std::getline(in, line)) {
     ++n;
     const std::string s = detail::trim(line);
     if (s.empty() || s[0] == '#') continue;
     auto fields = detail::split(s);
     if (t.header.empty()) {
+      bool all_numbers = true;
+      for (const std::string& f : fields) {
+        double ignored = 0.0;
+        all_numbers = all_numbers && detail::parse_finite(f, ignored);
+      }
+      if (all_numbers)
+        throw data_error(concat(source, ": line ", n, ": header missing: the first line holds numbers ",
+                                detail::quoted(s), ", not column names"));
       for (std::size_t j = 0; j < fields.size(); ++j) {
         if (fields[j].empty())
-          throw data_error(hevsim::detail::concat(path, ": line ", n, ": header column ", j + 1, " is empty"));
+          throw data_error(concat(source, ": line ", n, ": header column ", j + 1, " is empty"));
         for (std::size_t q = 0; q < j; ++q)
           if (fields[q] == fields[j])
-            throw data_error(hevsim::detail::concat(path, ": line ", n, ": header column '", fields[j], "' repeated"));
+            throw data_error(concat(source, ": line ", n, ": header column ", detail::quoted(fields[j]), " repeated"));
       }
       t.header = std::move(fields);
       t.header_line = n;
       continue;
     }
     if (fields.size() != t.header.size())
-      throw data_error(hevsim::detail::concat(path, ": line ", n, ": ", fields.size(), " fields, header has ",
-                                              t.header.size()));
+      throw data_error(concat(source, ": line ", n, ": ", fields.size(), " fields, header has ", t.header.size()));
     std::vector<double> row(fields.size());
-    for (std::size_t j = 0; j < fields.size(); ++j) {
-      const std::string& txt = fields[j];
-      char* end = nullptr;
-      errno = 0;
-      const double v = txt.empty() ? NAN : std::strtod(txt.c_str(), &end);
-      if (txt.empty() || end != txt.c_str() + txt.size() || errno == ERANGE || !std::isfinite(v))
-        throw data_error(hevsim::detail::concat(path, ": line ", n, ": column '", t.header[j],
-                                                "': not a finite number: '", txt, "'"));
-      row[j] = v;
-    }
+    for (std::size_t j = 0; j < fields.size(); ++j)
+      if (!detail::parse_finite(fields[j], row[j]))
+        throw data_error(concat(source, ": line ", n, ": column '", t.header[j], "': not a finite number: ",
+                                detail::quoted(fields[j])));
     t.rows.push_back(std::move(row));
     t.line_of_row.push_back(n);
   }
-  if (t.header.empty()) throw data_error(hevsim::detail::concat(path, ": empty file (no header)"));
+  if (t.header.empty()) throw data_error(concat(source, ": empty file (no header)"));
   return t;
+}
+
+/// Reads a CSV file (see the stream overload for the format).
+/// @throws data_error if the file cannot be opened, or as the stream overload.
+[[nodiscard]] inline csv_table read_csv(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw data_error(hevsim::detail::concat(path, ": cannot open file"));
+  return read_csv(f, path);
 }
 
 }  // namespace hevsim::io

@@ -52,9 +52,12 @@ struct conventional_point {
   );
 };
 
-/// Everything one conventional step reports.
+/// Everything one conventional step reports. `point` is left unset by
+/// default construction: a rule set that sets every signal saves zeroing it
+/// each step (the largest single cost of a step once inlined); one that does
+/// not value-initializes the output, `conventional_output out{}`.
 struct conventional_output {
-  conventional_point point{};
+  conventional_point point;
   energy_accounts flows{};  ///< W
   step_events events{};
   double crank_W = 0.0;
@@ -90,7 +93,7 @@ struct thesis_conventional_rules {
 
   template <class PT>
   conventional_output step(const PT& pt, conventional_state& s, const drive_cycle& c, std::size_t k) const noexcept {
-    conventional_output out;
+    conventional_output out{};  // the first sample returns before most signals are set
     const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
     out.point.accel_mps2 = d.accel_mps2;
     out.point.wheel_W = d.wheel_W();
@@ -200,7 +203,7 @@ struct physical_conventional_rules {
 
   template <class PT>
   conventional_output step(const PT& pt, conventional_state& s, const drive_cycle& c, std::size_t k) const noexcept {
-    conventional_output out;
+    conventional_output out;  // sets every point signal below
     const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
     const auto& eng = pt.engine();
     const auto& gb = pt.gearbox();

@@ -63,8 +63,11 @@ struct series_point {
   );
 };
 
+/// Everything one series step reports. `point` is left unset by default
+/// construction (see conventional_output): the physical rules set every
+/// signal, the thesis rules value-initialize the output.
 struct series_output {
-  series_point point{};
+  series_point point;
   energy_accounts flows{};
   step_events events{};
   double crank_W = 0.0;
@@ -102,7 +105,7 @@ struct thesis_series_rules {
 
   template <class PT>
   series_output step(const PT& pt, series_state& s, const drive_cycle& c, std::size_t k) const noexcept {
-    series_output out;
+    series_output out{};
     const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
     const auto& cm = pt.common();
     out.point.accel_mps2 = d.accel_mps2;
@@ -205,7 +208,7 @@ struct physical_series_rules {
 
   template <class PT>
   series_output step(const PT& pt, series_state& s, const drive_cycle& c, std::size_t k) const noexcept {
-    series_output out;
+    series_output out;  // every point signal is set below (four of them by book_bus)
     const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
     const auto& cm = pt.common();
     const auto& gb = pt.gearbox();

@@ -1,0 +1,327 @@
+#pragma once
+// Two baselines for the composed default Passat (bench::default_passat()):
+//
+// - hand_written_passat: the same vehicle as one plain loop, with the
+//   physics of physical_conventional_rules, hysteresis_shift and
+//   map_engine<linear_interp> written out in place, for a key-on, flat,
+//   warm cycle. It keeps the totals the composed run keeps (every ledger
+//   account a conventional car uses and the limit counters it can hit).
+// - virtual_passat: the same composition with engine, gearbox and shift
+//   schedule behind abstract base classes (runtime polymorphism), run by
+//   the library's own rule set and simulate().
+//
+// cycle_bench.cpp checks that both give the composed vehicle's numbers
+// before it times anything.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "vehicles/thesis_conventional.hpp"
+
+namespace bench {
+
+using namespace hevsim;
+
+/// What the hand-written loop keeps of a run.
+struct hand_written_totals {
+  double fuel_J = 0.0, unserved_J = 0.0;
+  double aero_J = 0.0, rolling_J = 0.0, brakes_J = 0.0, engine_loss_J = 0.0, clutch_J = 0.0, gearbox_J = 0.0,
+         final_drive_J = 0.0, accessories_J = 0.0, kinetic_J = 0.0, potential_J = 0.0;
+  double distance_m = 0.0, engine_output_J = 0.0;
+  std::size_t shifts = 0, shift_reversals = 0, torque_limited = 0, map_extrapolated = 0, map_clamped = 0,
+              engine_on = 0;
+};
+
+/// The default Passat without any composition: maps as plain tables, every
+/// decision written out. Same arithmetic in the same order as the composed
+/// vehicle, so the totals agree to the last bit.
+class hand_written_passat {
+ public:
+  explicit hand_written_passat(const vehicles::default_conventional<manual_gearbox_5>& v)
+      : body_(v.body()), gb_(v.gearbox()), shift_(v.shift()), acc_W_(v.accessory_W()),
+        idle_(v.engine().idle_speed()), lhv_(v.engine().data().lhv_J_per_g), cold_(v.cold_start()) {
+    const engine_map_data& d = v.engine().data();
+    fuel_ = table2d<linear_interp>("fuel", axis("torque", d.torque_Nm, extrapolation::linear),
+                                   axis("speed", d.speed_rad_s), d.fuel_rate_g_per_s);
+    wot_ = table1d<linear_interp>("wot", axis("curve speed", d.curve_speed_rad_s), d.max_torque_Nm);
+    closed_ = table1d<linear_interp>("closed", axis("curve speed", d.curve_speed_rad_s), d.closed_throttle_torque_Nm);
+    t_lo_ = d.torque_Nm[0];
+    t_hi_ = d.torque_Nm[d.torque_Nm.size() - 1];
+    w_lo_ = d.speed_rad_s[0];
+    w_hi_ = d.speed_rad_s[d.speed_rad_s.size() - 1];
+  }
+
+  /// Runs a cycle (validated by the caller): grade, key signal and cold start included.
+  [[nodiscard]] hand_written_totals run(const drive_cycle& c) const noexcept {
+    hand_written_totals r;
+    const std::size_t n = c.size();
+    const double dt = c.dt_s;
+    const double* v = c.speed_mps.data();
+    std::size_t gear = 1;
+    double since_shift = 1e9;
+    int last_dir = 0;
+    double engine_run_s = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool key = c.key_on.empty() || c.key_on[k] != 0;
+      const double acc = key ? acc_W_ : 0.0;
+      // Road load with the five-point acceleration and the cycle's grade.
+      const double a = (k == 0 || n < 4 || k + 2 >= n) ? 0.0
+                       : k == 1 ? (-3.0 * v[1] + 4.0 * v[2] - v[3]) / (2.0 * dt)
+                                : (v[k - 2] - 8.0 * v[k - 1] + 8.0 * v[k + 1] - v[k + 2]) / (12.0 * dt);
+      const double speed = v[k];
+      const double g = c.grade.empty() ? 0.0 : c.grade[k];
+      const double cos_t = 1.0 / std::sqrt(1.0 + g * g), sin_t = g * cos_t;
+      const double wheel = speed / body_.wheel_radius_m;
+      const double inertia = body_.mass_kg * a * speed;
+      const double aero = 0.5 * body_.air_density * body_.drag_coefficient * body_.frontal_area_m2 * speed * speed * speed;
+      const double rolling = speed > 0.0 ? body_.rolling_coefficient * body_.mass_kg * body_.gravity * cos_t * speed : 0.0;
+      const double potential = body_.mass_kg * body_.gravity * sin_t * speed;
+      const double p_w = inertia + aero + rolling + potential;
+
+      // Gear: the hysteresis schedule.
+      const bool moving = wheel >= 1e-3;
+      double w_in = 0.0, eta_g = 1.0;
+      std::size_t new_gear = 1;
+      if (moving) {
+        new_gear = select_gear(gear, wheel, p_w, acc, since_shift);
+        w_in = wheel * gb_.final_drive_ratio * gb_.ratio[new_gear - 1];
+        eta_g = efficiency(new_gear, w_in);
+      }
+      if (new_gear != gear) {
+        const int dir = new_gear > gear ? 1 : -1;
+        ++r.shifts;
+        if (last_dir == -dir && since_shift <= 3.0) ++r.shift_reversals;
+        last_dir = dir;
+        since_shift = 0.0;
+        gear = new_gear;
+      }
+      since_shift += dt;
+      const double eta_fd = gb_.final_drive_efficiency;
+      const bool engaged = moving && w_in >= idle_;
+
+      // Wheel power back to the engine shaft.
+      double brakes = 0.0, unserved = 0.0, clutch = 0.0, loss_gb = 0.0, loss_fd = 0.0, w_e = 0.0, shaft = 0.0;
+      auto driveline = [&](double wheel_W) {
+        const double fd_in = wheel_W >= 0.0 ? wheel_W / eta_fd : wheel_W * eta_fd;
+        const double gb_in = wheel_W >= 0.0 ? fd_in / eta_g : fd_in * eta_g;
+        loss_fd = fd_in - wheel_W;
+        loss_gb = gb_in - fd_in;
+        return gb_in;
+      };
+      if (!key) {  // engine off: nothing drives, the brakes absorb
+        if (p_w > 0.0) unserved = p_w;
+        else brakes = -p_w;
+      } else if (!moving || (p_w < 0.0 && !engaged)) {
+        brakes = std::max(0.0, -p_w);
+        w_e = idle_;
+        shaft = acc;
+      } else if (p_w >= 0.0) {
+        const double gb_in = driveline(p_w);
+        if (engaged) {
+          w_e = w_in;
+          shaft = gb_in + acc;
+        } else {  // launch: clutch slip at idle speed
+          const double t_clutch = gb_in / w_in;
+          w_e = idle_;
+          clutch = t_clutch * (idle_ - w_in);
+          shaft = t_clutch * idle_ + acc;
+        }
+      } else {
+        w_e = w_in;
+        const double absorb_max = -closed_(w_e).value * w_e + acc;
+        double gb_in = driveline(p_w);
+        if (-gb_in > absorb_max) {
+          const double wheel_limit = p_w * absorb_max / -gb_in;
+          brakes = wheel_limit - p_w;
+          gb_in = driveline(wheel_limit);
+        }
+        shaft = gb_in + acc;
+      }
+
+      // Engine: full-load limit, then fuel from the map.
+      double torque = w_e > 0.0 ? shaft / w_e : 0.0;
+      if (w_e > 0.0) {
+        const double t_max = wot_(w_e).value;
+        if (torque > t_max) {
+          ++r.torque_limited;
+          unserved += (torque - t_max) * w_e;
+          torque = t_max;
+        }
+      }
+      const double crank = torque * w_e;
+      double fuel = 0.0;
+      if (w_e > 0.0) {
+        bool extrapolated = false, clamped = false;
+        fuel = fuel_W(w_e, torque, extrapolated, clamped);
+        if (extrapolated && torque > 0.0) ++r.map_extrapolated;
+        if (clamped) ++r.map_clamped;
+        if (c.cold_start) fuel *= cold_.factor(engine_run_s);
+        engine_run_s += dt;
+        ++r.engine_on;
+      }
+
+      r.fuel_J += fuel * dt;
+      r.unserved_J += unserved * dt;
+      r.aero_J += aero * dt;
+      r.rolling_J += rolling * dt;
+      r.brakes_J += brakes * dt;
+      r.engine_loss_J += (fuel - crank) * dt;
+      r.clutch_J += clutch * dt;
+      r.gearbox_J += loss_gb * dt;
+      r.final_drive_J += loss_fd * dt;
+      r.accessories_J += acc * dt;
+      r.kinetic_J += inertia * dt;
+      r.potential_J += potential * dt;
+      r.engine_output_J += std::max(0.0, crank) * dt;
+      r.distance_m += speed * dt;
+    }
+    return r;
+  }
+
+ private:
+  [[nodiscard]] double efficiency(std::size_t g, double w_in) const noexcept {
+    return gb_.efficiency_slope[g - 1] * units::to_rpm(w_in) + gb_.efficiency_intercept[g - 1];
+  }
+
+  [[nodiscard]] std::size_t select_gear(std::size_t g, double wheel, double out_W, double acc,
+                                        double since_shift) const noexcept {
+    const hysteresis_shift& s = shift_;
+    auto torque_in = [&](std::size_t gear, double w) {
+      const double eta = efficiency(gear, w) * gb_.final_drive_efficiency;
+      const double p = out_W >= 0.0 ? out_W / eta : out_W * eta;
+      return (p + acc) / w;
+    };
+    const double w = wheel * gb_.final_drive_ratio * gb_.ratio[g - 1];
+    const double rpm = units::to_rpm(w);
+    if (rpm > s.overspeed_rpm && g < 5) return g + 1;
+    if (rpm < units::to_rpm(idle_) && g > 1) return g - 1;
+    if (since_shift < s.dwell_s) return g;
+    if (g > 1 && (rpm < s.down_rpm || torque_in(g, w) > s.k_down * wot_(w).value)) return g - 1;
+    if (g < 5) {
+      const double w_up = wheel * gb_.final_drive_ratio * gb_.ratio[g];
+      if (units::to_rpm(w_up) >= s.up_rpm && torque_in(g + 1, w_up) <= s.k_up * wot_(w_up).value) return g + 1;
+    }
+    return g;
+  }
+
+  [[nodiscard]] double fuel_W(double w, double torque, bool& extrapolated, bool& clamped) const noexcept {
+    if (torque < 0.0) {  // from the no-load fuel at 0 N·m down to the fuel cut
+      const double t_ct = closed_(w).value;
+      if (torque <= t_ct) return 0.0;
+      return fuel_W(w, 0.0, extrapolated, clamped) * (torque - t_ct) / -t_ct;
+    }
+    const double rate = fuel_(torque, w).value;
+    const bool speed_out = w < w_lo_ || w > w_hi_;
+    extrapolated = torque < t_lo_ && !speed_out;
+    clamped = speed_out || torque > t_hi_;
+    return std::max(0.0, rate) * lhv_;
+  }
+
+  vehicle_body body_;
+  manual_gearbox_5 gb_;
+  hysteresis_shift shift_;
+  double acc_W_, idle_, lhv_;
+  linear_cold_start cold_;
+  table2d<linear_interp> fuel_;
+  table1d<linear_interp> wot_, closed_;
+  double t_lo_ = 0.0, t_hi_ = 0.0, w_lo_ = 0.0, w_hi_ = 0.0;
+};
+
+// ---------------------------------------------------------------------------
+// Runtime polymorphism: the same parts behind abstract interfaces.
+
+/// An engine as an interface (what physical_conventional_rules and
+/// hysteresis_shift ask of it).
+struct virtual_engine {
+  virtual ~virtual_engine() = default;
+  [[nodiscard]] virtual engine_fuel fuel(double speed_rad_s, double torque_Nm) const noexcept = 0;
+  [[nodiscard]] virtual double max_torque(double speed_rad_s) const noexcept = 0;
+  [[nodiscard]] virtual double closed_throttle_torque(double speed_rad_s) const noexcept = 0;
+  [[nodiscard]] virtual double idle_speed() const noexcept = 0;
+  [[nodiscard]] virtual double fuel_J_per_L() const noexcept = 0;
+};
+
+/// A five-speed gearbox as an interface.
+struct virtual_gearbox {
+  static constexpr std::size_t gear_count = 5;
+  double final_drive_efficiency = 1.0;
+  virtual ~virtual_gearbox() = default;
+  [[nodiscard]] virtual double input_speed(std::size_t g, double wheel_speed) const noexcept = 0;
+  [[nodiscard]] virtual double gear_efficiency(std::size_t g, double input_speed_rad_s) const noexcept = 0;
+};
+
+/// A shift schedule as an interface.
+struct virtual_shift {
+  virtual ~virtual_shift() = default;
+  [[nodiscard]] virtual std::size_t select(const virtual_gearbox& gb, const virtual_engine& engine,
+                                           const shift_query& q) const noexcept = 0;
+};
+
+/// The parts of the default Passat behind the interfaces.
+struct map_engine_impl final : virtual_engine {
+  explicit map_engine_impl(map_engine<linear_interp> e) : e_(std::move(e)) {}
+  engine_fuel fuel(double w, double t) const noexcept override { return e_.fuel(w, t); }
+  double max_torque(double w) const noexcept override { return e_.max_torque(w); }
+  double closed_throttle_torque(double w) const noexcept override { return e_.closed_throttle_torque(w); }
+  double idle_speed() const noexcept override { return e_.idle_speed(); }
+  double fuel_J_per_L() const noexcept override { return e_.fuel_J_per_L(); }
+  map_engine<linear_interp> e_;
+};
+struct stepped_gearbox_impl final : virtual_gearbox {
+  explicit stepped_gearbox_impl(const manual_gearbox_5& g) : g_(g) { final_drive_efficiency = g.final_drive_efficiency; }
+  double input_speed(std::size_t g, double w) const noexcept override { return g_.input_speed(g, w); }
+  double gear_efficiency(std::size_t g, double w) const noexcept override { return g_.gear_efficiency(g, w); }
+  manual_gearbox_5 g_;
+};
+struct hysteresis_shift_impl final : virtual_shift {
+  explicit hysteresis_shift_impl(const hysteresis_shift& s) : s_(s) {}
+  std::size_t select(const virtual_gearbox& gb, const virtual_engine& e, const shift_query& q) const noexcept override {
+    return s_.select(gb, e, q);
+  }
+  hysteresis_shift s_;
+};
+
+/// The default Passat as a Powertrain whose parts are reached through
+/// virtual calls; the step is the library's physical_conventional_rules.
+class virtual_passat {
+ public:
+  using gearbox_type = virtual_gearbox;
+  using state_type = conventional_state;
+  using output_type = conventional_output;
+  using acceleration = five_point_acceleration;
+
+  explicit virtual_passat(const vehicles::default_conventional<manual_gearbox_5>& v)
+      : id_(v.vehicle_id()), body_(v.body()), acc_W_(v.accessory_W()), cold_(v.cold_start()),
+        engine_(std::make_unique<map_engine_impl>(v.engine())),
+        gearbox_(std::make_unique<stepped_gearbox_impl>(v.gearbox())),
+        shift_(std::make_unique<hysteresis_shift_impl>(v.shift())) {}
+
+  [[nodiscard]] state_type initial_state(const drive_cycle&) const noexcept { return {}; }
+  [[nodiscard]] output_type step(state_type& s, const drive_cycle& c, std::size_t k) const noexcept {
+    return physical_conventional_rules{}.step(*this, s, c, k);
+  }
+  [[nodiscard]] reporting_units conventions() const noexcept { return physical_conventional_rules::conventions; }
+  [[nodiscard]] const std::string& vehicle_id() const noexcept { return id_; }
+  [[nodiscard]] std::string variant_name() const { return "virtual"; }
+  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine_->fuel_J_per_L(); }
+
+  [[nodiscard]] const vehicle_body& body() const noexcept { return body_; }
+  [[nodiscard]] const virtual_engine& engine() const noexcept { return *engine_; }
+  [[nodiscard]] const virtual_gearbox& gearbox() const noexcept { return *gearbox_; }
+  [[nodiscard]] const virtual_shift& shift() const noexcept { return *shift_; }
+  [[nodiscard]] const linear_cold_start& cold_start() const noexcept { return cold_; }
+  [[nodiscard]] double accessory_W() const noexcept { return acc_W_; }
+
+ private:
+  std::string id_;
+  vehicle_body body_;
+  double acc_W_;
+  linear_cold_start cold_;
+  std::unique_ptr<virtual_engine> engine_;
+  std::unique_ptr<virtual_gearbox> gearbox_;
+  std::unique_ptr<virtual_shift> shift_;
+};
+
+}  // namespace bench

@@ -1,0 +1,16 @@
+# libFuzzer targets for the loaders (clang only), built with
+# -DHEVSIM_BUILD_FUZZ=ON; scripts/sanitize builds and runs them. Each target
+# is instrumented for libFuzzer and, unless the build already sets them,
+# AddressSanitizer and UndefinedBehaviorSanitizer.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "HEVSIM_BUILD_FUZZ needs clang++ (libFuzzer); CMAKE_CXX_COMPILER is ${CMAKE_CXX_COMPILER_ID}")
+endif()
+
+set(hevsim_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+
+foreach(name IN ITEMS cycle engine_map motor_map cvt_map battery)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  hevsim_add_program(fuzz_${name})
+  target_compile_options(fuzz_${name} PRIVATE ${hevsim_fuzz_flags})
+  target_link_options(fuzz_${name} PRIVATE ${hevsim_fuzz_flags})
+endforeach()

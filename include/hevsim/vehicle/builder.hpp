@@ -1,0 +1,564 @@
+#pragma once
+/// @file
+/// From a `vehicle_spec` to a powertrain. Architectures are different types,
+/// so the result is a `std::variant` of the powertrains the builder can
+/// make (`built_powertrain`); `with_built_vehicle(spec, data_dir, f)` builds
+/// and calls `f(powertrain, built)` with the concrete type, so that `f` can
+/// simulate it. All use the library's physical ("default") rule sets.
+///
+/// What the builder does, and writes into `built_vehicle::assumptions`
+/// whenever a value did not come from the spec:
+/// - engine: the reference map for its kind (SI: Saturn 1.9 L DOHC; Atkinson:
+///   Prius 1.5 L; diesel: VW 1.9 L TDI), torque (and fuel rate) scaled so
+///   that the full-load power equals the rated power (constant BMEP, so the
+///   displacement follows). With a displacement, torque is scaled to it and
+///   the speed axis stretched so that the power still fits;
+/// - motor: the UQM PowerPhase 100 map, speed scaled to `max_speed_rpm`
+///   (when given) and torque so that the peak power is the rated power;
+/// - battery: NiMH modules (data/ has no lithium-ion Rint data), as many in
+///   series as the nominal voltage needs (default 200 V hybrids, 350 V EVs),
+///   module capacity scaled so the pack holds the rated energy, resistance
+///   scaled so that the Rint power limit at mid-window SoC is the rated pack
+///   power (default: motor rated power / 0.9);
+/// - gearbox: a generic set of ratios for the type. Final drive: engine cars
+///   whose top speed at rated power is at least 150 km/h get an overdrive
+///   top gear, 2000 rpm at 100 km/h (the cruise gearing of current cars);
+///   slower engine vehicles, and EVs, get the ratio at which top gear
+///   reaches the engine's speed of peak power (the motor's top speed) at
+///   the top speed the rated power holds on the level;
+/// - parallel-hybrid control: the thesis's semi-load-following rule scaled
+///   to the engine (thermostat at 60 %/80 % of the SoC window, charge gain
+///   per unit SoC = rated power, torque caps 27 % and 67 % of peak torque);
+/// - power split: see `detail::power_split_for` (Toyota-type planetary,
+///   Prius MG1/MG2 maps scaled, engine on its best-efficiency line).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include <hevsim/components/battery.hpp>
+#include <hevsim/components/engine_data.hpp>
+#include <hevsim/components/gearbox.hpp>
+#include <hevsim/components/map_engine.hpp>
+#include <hevsim/components/map_motor.hpp>
+#include <hevsim/control/load_following.hpp>
+#include <hevsim/control/shift.hpp>
+#include <hevsim/core/error.hpp>
+#include <hevsim/core/road_load.hpp>
+#include <hevsim/core/units.hpp>
+#include <hevsim/io/json_data.hpp>
+#include <hevsim/powertrains/conventional.hpp>
+#include <hevsim/powertrains/electric.hpp>
+#include <hevsim/powertrains/parallel.hpp>
+#include <hevsim/powertrains/power_split.hpp>
+#include <hevsim/vehicle/spec.hpp>
+
+namespace hevsim::vehicle {
+
+template <std::size_t Gears>
+using conventional_car =
+    conventional<map_engine<linear_interp>, stepped_gearbox<Gears>, hysteresis_shift, physical_conventional_rules>;
+template <std::size_t Gears>
+using parallel_car = parallel<map_engine<linear_interp>, rint_battery, stepped_gearbox<Gears>, hysteresis_shift,
+                              semi_load_following, physical_parallel_rules>;
+using electric_car = battery_electric<rint_battery, stepped_gearbox<1>, least_power_gear, physical_series_rules>;
+using power_split_car =
+    power_split<map_engine<linear_interp>, map_motor, rint_battery, best_line_split, physical_power_split_rules>;
+
+/// Gear counts a stepped gearbox may have (each is a type of its own).
+using supported_gear_counts = std::index_sequence<4, 5, 6, 8, 10>;
+
+using built_powertrain =
+    std::variant<conventional_car<4>, conventional_car<5>, conventional_car<6>, conventional_car<8>,
+                 conventional_car<10>, parallel_car<4>, parallel_car<5>, parallel_car<6>, parallel_car<8>,
+                 parallel_car<10>, electric_car, power_split_car>;
+
+/// A built vehicle: the powertrain, and what the builder assumed.
+struct built_vehicle {
+  built_powertrain powertrain;
+  std::vector<std::string> assumptions;         ///< one sentence each
+  double charger_efficiency = 1.0;              ///< battery EVs: wall → battery, (0, 1]
+  double soc_start_a = 0.0, soc_start_b = 0.0;  ///< hybrids: the two starts of the linear SoC correction
+};
+
+/// Reference data the builder starts from (files under data/).
+struct reference_files {
+  const char* spark_ignition = "maps/advisor_fc_si95_saturn_1p9_dohc.json";
+  const char* atkinson = "maps/advisor_fc_prius_jpn_1p5.json";
+  const char* diesel = "maps/advisor_fc_ci67_vw_1p9_tdi.json";
+  const char* motor = "maps/advisor_mc_pm100_uqm_powerphase100.json";
+  const char* split_mg1 = "maps/advisor_gc_prius_jpn_mg1.json";  ///< power_split: MG1 (generator on the sun)
+  const char* split_mg2 = "maps/advisor_mc_prius_jpn_mg2.json";  ///< power_split: MG2 (traction, on the ring)
+  const char* battery_module = "batteries/advisor_ess_nimh6_prius_insight.json";
+};
+
+/// Generic gear sets when the spec gives none (typical of current cars).
+inline const std::vector<double>& generic_ratios(gearbox_kind k) {
+  static const std::vector<double> manual{3.45, 1.94, 1.29, 0.97, 0.78};
+  static const std::vector<double> automatic{4.15, 2.37, 1.56, 1.16, 0.86, 0.69};
+  static const std::vector<double> single{1.0};
+  return k == gearbox_kind::manual ? manual : (k == gearbox_kind::automatic ? automatic : single);
+}
+/// Generic gear efficiency by gearbox type when the spec gives none.
+[[nodiscard]] constexpr double generic_gear_efficiency(gearbox_kind k) noexcept {
+  return k == gearbox_kind::automatic ? 0.94 : 0.97;
+}
+
+/// Full-load power curve maximum of an engine map: {power W, speed rad/s}.
+[[nodiscard]] inline std::pair<double, double> peak_power(const engine_map_data& d) {
+  std::pair<double, double> best{0.0, 0.0};
+  for (Eigen::Index k = 0; k < d.curve_speed_rad_s.size(); ++k) {
+    const double p = d.max_torque_Nm[k] * d.curve_speed_rad_s[k];
+    if (p > best.first) best = {p, d.curve_speed_rad_s[k]};
+  }
+  return best;
+}
+/// Peak (intermittent) motoring power of a machine map, W.
+[[nodiscard]] inline double peak_power(const motor_map_data& d) {
+  double best = 0.0;
+  for (Eigen::Index k = 0; k < d.curve_speed_rad_s.size(); ++k)
+    best = std::max(best, d.max_torque_Nm[k] * d.overtorque_factor * d.curve_speed_rad_s[k]);
+  return best;
+}
+
+/// An engine with torque × k_torque and speed × k_speed: the efficiency at a
+/// scaled point equals the source's (fuel rate × k_torque·k_speed).
+/// @pre k_torque > 0, k_speed > 0.
+[[nodiscard]] inline engine_map_data scale_engine(const engine_map_data& src, double k_torque, double k_speed) {
+  engine_map_data d = scale_displacement(src, src.displacement_L * k_torque);
+  d.speed_rad_s *= k_speed;
+  d.curve_speed_rad_s *= k_speed;
+  d.fuel_rate_g_per_s *= k_speed;
+  if (d.idle_speed_rad_s) *d.idle_speed_rad_s *= k_speed;
+  return d;
+}
+/// A machine with torque × k_torque and speed × k_speed (electrical power ×
+/// both), efficiency unchanged at scaled points.
+[[nodiscard]] inline motor_map_data scale_motor(motor_map_data m, double k_torque, double k_speed) {
+  m = scale_torque(std::move(m), k_torque);
+  m.speed_rad_s *= k_speed;
+  m.curve_speed_rad_s *= k_speed;
+  if (m.electrical_input_W) *m.electrical_input_W *= k_speed;
+  return m;
+}
+
+/// The vehicle's body, with A/B/C coefficients when the spec gives them.
+[[nodiscard]] inline vehicle_body body_of(const vehicle_spec& s) {
+  vehicle_body b;
+  b.mass_kg = s.test_mass_kg;
+  b.wheel_radius_m = s.wheel_radius_m;
+  if (s.road_load.abc) {
+    const auto& r = *s.road_load.abc;
+    b.coastdown = coastdown_coefficients::from_lbf_mph(r.a_lbf, r.b_lbf_per_mph, r.c_lbf_per_mph2);
+  } else {
+    b.drag_coefficient = s.road_load.cd_crr->drag_coefficient;
+    b.frontal_area_m2 = s.road_load.cd_crr->frontal_area_m2;
+    b.rolling_coefficient = s.road_load.cd_crr->rolling_coefficient;
+  }
+  return b;
+}
+
+/// Top speed on the level: where power_W equals the road-load power, m/s
+/// (bisection on [0, 150] m/s; road-load power rises with speed).
+[[nodiscard]] inline double top_speed_mps(const vehicle_body& b, double power_W) {
+  const coastdown_coefficients c = b.coastdown ? *b.coastdown : coastdown_of(b);
+  double lo = 0.0, hi = 150.0;
+  if (c.force_N(hi) * hi < power_W) return hi;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (c.force_N(mid) * mid < power_W ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+namespace detail {
+using hevsim::detail::concat;
+
+/// v with 3 significant digits, never in exponent form (6000, not 6e+03).
+[[nodiscard]] inline std::string fmt(double v) {
+  std::ostringstream os;
+  if (std::abs(v) >= 1000.0)
+    os << std::fixed << std::setprecision(0) << v;
+  else
+    os << std::setprecision(3) << v;
+  return os.str();
+}
+
+template <std::size_t N>
+[[nodiscard]] stepped_gearbox<N> make_gearbox(const std::vector<double>& ratios, double eff, double fd, double fd_eff) {
+  stepped_gearbox<N> g;
+  for (std::size_t k = 0; k < N; ++k) {
+    g.ratio[k] = ratios[k];
+    g.efficiency_slope[k] = 0.0;
+    g.efficiency_intercept[k] = eff;
+  }
+  g.final_drive_ratio = fd;
+  g.final_drive_efficiency = fd_eff;
+  return g;
+}
+
+/// Calls make(std::integral_constant<size_t, N>) for the N that equals n.
+template <class Make, std::size_t... N>
+[[nodiscard]] built_powertrain by_gear_count(std::size_t n, Make&& make, const vehicle_spec& s,
+                                             std::index_sequence<N...>) {
+  std::optional<built_powertrain> out;
+  ((n == N ? (void)out.emplace(make(std::integral_constant<std::size_t, N>{})) : void()), ...);
+  if (!out) {
+    std::string list;
+    ((list += (list.empty() ? "" : ", ") + std::to_string(N)), ...);
+    throw data_error(concat(s.file, ": field 'gearbox.ratios' has ", n, " gears; the builder supports ", list));
+  }
+  return std::move(*out);
+}
+
+/// Engine data for the spec: reference map scaled to the rated power.
+inline engine_map_data engine_for(const vehicle_spec& s, const std::string& data_dir, const reference_files& ref,
+                                  std::vector<std::string>& notes) {
+  const engine_spec& e = *s.engine;
+  const char* by_kind = e.kind == engine_kind::diesel
+                            ? ref.diesel
+                            : (e.kind == engine_kind::atkinson ? ref.atkinson : ref.spark_ignition);
+  const std::string rel = e.map ? "maps/" + *e.map : std::string(by_kind);
+  if (!e.map) notes.push_back(concat("engine: reference map ", rel, " (for ", to_string(e.kind), " engines)"));
+  const engine_map_data src = io::load_engine_map(data_dir + "/" + rel);
+  const double p_ref = peak_power(src).first;
+  double k_t = e.rated_power_kW * units::kW / p_ref, k_w = 1.0;
+  if (e.displacement_L) {
+    k_t = *e.displacement_L / src.displacement_L;
+    k_w = e.rated_power_kW * units::kW / (p_ref * k_t);
+    if (!(k_w >= 0.5 && k_w <= 2.0))
+      throw data_error(concat(s.file, ": fields 'engine.rated_power_kW' (", e.rated_power_kW,
+                              ") and 'engine.displacement_L' (", *e.displacement_L,
+                              ") would need the reference map's speed × ", k_w, " (outside 0.5 to 2)"));
+    notes.push_back(concat("engine: torque scaled x", fmt(k_t), " to ", fmt(*e.displacement_L),
+                           " L (constant BMEP), speed x", fmt(k_w), " to reach ", fmt(e.rated_power_kW), " kW"));
+  } else {
+    notes.push_back(concat("engine: torque and fuel rate scaled x", fmt(k_t), " from ", fmt(p_ref / units::kW),
+                           " kW to ", fmt(e.rated_power_kW), " kW at the reference speeds (displacement taken as ",
+                           fmt(src.displacement_L * k_t), " L)"));
+  }
+  engine_map_data d = scale_engine(src, k_t, k_w);
+  if (e.idle_rpm) {
+    d.idle_speed_rad_s = *e.idle_rpm * units::rpm;
+  } else if (!d.idle_speed_rad_s) {
+    d.idle_speed_rad_s = 800.0 * units::rpm;
+    notes.push_back("engine: idle speed 800 rpm (not in the spec or the map)");
+  } else {
+    notes.push_back(concat("engine: idle speed ", fmt(units::to_rpm(*d.idle_speed_rad_s)), " rpm from the map"));
+  }
+  return d;
+}
+
+/// Motor map for the spec: reference map scaled to the rated power (and speed).
+inline motor_map_data motor_for(const vehicle_spec& s, const std::string& data_dir, const char* reference_map,
+                                std::vector<std::string>& notes) {
+  const motor_spec& m = *s.motor;
+  const std::string rel = m.map ? "maps/" + *m.map : std::string(reference_map);
+  const motor_map_data src = io::load_motor_map(data_dir + "/" + rel);
+  const double top = src.speed_rad_s[src.speed_rad_s.size() - 1];
+  const double k_w = m.max_speed_rpm ? *m.max_speed_rpm * units::rpm / top : 1.0;
+  const double k_t = m.rated_power_kW * units::kW / (peak_power(src) * k_w);
+  notes.push_back(
+      concat("motor: ", m.map ? "" : "reference ", "map ", rel, " scaled to ", fmt(m.rated_power_kW),
+             " kW peak (torque x", fmt(k_t), ", speed x", fmt(k_w),
+             m.max_speed_rpm ? ")" : concat(", top speed ", fmt(units::to_rpm(top)), " rpm as the map's)")));
+  return scale_motor(src, k_t, k_w);
+}
+
+/// Rint pack for the spec.
+inline rint_battery battery_for(const vehicle_spec& s, const std::string& data_dir, const reference_files& ref,
+                                std::vector<std::string>& notes, double default_V, double default_soc_min,
+                                double default_soc_max, double motor_W) {
+  const battery_spec& b = *s.battery;
+  const std::string rel = b.module ? "batteries/" + *b.module : std::string(ref.battery_module);
+  battery_module_data mod = io::load_battery_module(data_dir + "/" + rel);
+  const double volts = b.nominal_voltage_V.value_or(default_V);
+  if (!b.nominal_voltage_V)
+    notes.push_back(concat("battery: nominal voltage ", fmt(default_V), " V (not in the spec)"));
+  const int series = std::max(1, static_cast<int>(std::lround(volts / mod.nominal_voltage_V)));
+  const double pack_V = series * mod.nominal_voltage_V;
+  const double want_Ah = b.energy_kWh * 1000.0 / pack_V;
+  const double k = want_Ah / mod.capacity_Ah[0];
+  rint_battery::params p;
+  p.series = series;
+  p.soc_min = b.soc_min.value_or(default_soc_min);
+  p.soc_max = b.soc_max.value_or(default_soc_max);
+  if (!b.soc_min || !b.soc_max)
+    notes.push_back(concat("battery: SoC window ", fmt(p.soc_min), "-", fmt(p.soc_max), " (",
+                           !b.soc_min && !b.soc_max ? "neither end" : "one end", " in the spec)"));
+  if (!(p.soc_min < p.soc_max))
+    throw data_error(concat(s.file, ": battery SoC window is empty: soc_min ", p.soc_min, ", soc_max ", p.soc_max));
+  // Capacity × k (a bigger cell of the same chemistry); resistance ÷ k_r,
+  // chosen so that the pack's Rint power limit at mid-window SoC is the
+  // rated pack power (the module's own power-to-energy ratio would leave a
+  // small hybrid pack far below it).
+  const battery_state mid{0.5 * (p.soc_min + p.soc_max)};
+  mod.capacity_Ah *= k;
+  const double p_unit = rint_battery(mod, p).max_discharge_W(mid);  // at the module's own resistance
+  const double target_W = b.max_power_kW ? *b.max_power_kW * units::kW : motor_W / 0.9;
+  const double k_r = target_W / p_unit;
+  mod.r_discharge_ohm /= k_r;
+  mod.r_charge_ohm /= k_r;
+  rint_battery pack(mod, p);
+  notes.push_back(
+      concat("battery: Rint pack of ", series, " x ", mod.id, " modules (", fmt(pack_V), " V), module capacity x",
+             fmt(k), " (", fmt(want_Ah), " Ah for ", fmt(b.energy_kWh), " kWh), resistance / ", fmt(k_r), " for a ",
+             fmt(target_W / units::kW), " kW power limit ",
+             b.max_power_kW ? "(battery.max_power_kW)" : "(motor rated power / 0.9: no battery.max_power_kW)",
+             " at SoC ", fmt(mid.soc)));
+  return pack;
+}
+
+/// Ratios, gear efficiency and final drive for a powertrain whose top gear
+/// should reach `shaft_speed` (rad/s) at the top speed `power_W` holds.
+struct driveline {
+  std::vector<double> ratios;
+  double gear_efficiency, final_drive, final_drive_efficiency;
+};
+/// Top-gear engine speed at 100 km/h of an engine car geared for cruise,
+/// rpm: the overdrive gearing of light-duty cars since the 2000s (about
+/// 1800 to 2300 rpm in top gear at 100 km/h, i.e. an N/V of roughly 30 to 37
+/// rpm/mph); the middle of that range.
+inline constexpr double overdrive_rpm_at_100kmh = 2000.0;
+/// Top speed at rated power from which an engine vehicle gets an overdrive
+/// top gear, km/h: cars that can go far faster than highway speeds (130 km/h)
+/// are geared for cruise; slower vehicles (small two-wheelers, heavy
+/// trucks) need their top gear to reach their top speed.
+inline constexpr double overdrive_min_top_speed_kmh = 150.0;
+
+/// `overdrive`: an engine drives the wheels, so top gear may be an overdrive
+/// (see overdrive_rpm_at_100kmh); otherwise (EVs) top gear reaches
+/// `shaft_speed` at the top speed.
+inline driveline driveline_for(const vehicle_spec& s, gearbox_kind default_kind, double shaft_speed, double power_W,
+                               double top_speed_cap_mps, bool overdrive, std::vector<std::string>& notes) {
+  driveline d{};
+  const gearbox_kind kind = s.gearbox_given ? s.gearbox.kind : default_kind;
+  if (!s.gearbox_given) notes.push_back(concat("gearbox: ", to_string(kind), " (type not in the spec)"));
+  d.ratios = s.gearbox.ratios.empty() ? generic_ratios(kind) : s.gearbox.ratios;
+  if (s.gearbox.ratios.empty() && kind != gearbox_kind::single_speed) {
+    std::string r;
+    for (double x : d.ratios) r += (r.empty() ? "" : ", ") + fmt(x);
+    notes.push_back(concat("gearbox: generic ", to_string(kind), " ratios ", r));
+  }
+  d.gear_efficiency = s.gearbox.efficiency.value_or(generic_gear_efficiency(kind));
+  if (!s.gearbox.efficiency) notes.push_back(concat("gearbox: efficiency ", fmt(d.gear_efficiency), " in every gear"));
+  d.final_drive_efficiency = s.final_drive.efficiency.value_or(0.97);
+  if (!s.final_drive.efficiency) notes.push_back("final drive: efficiency 0.97");
+  if (s.final_drive.ratio) {
+    d.final_drive = *s.final_drive.ratio;
+    return d;
+  }
+  const vehicle_body b = body_of(s);
+  const double v =
+      std::min(top_speed_mps(b, power_W * d.gear_efficiency * d.final_drive_efficiency), top_speed_cap_mps);
+  if (overdrive && v >= overdrive_min_top_speed_kmh * units::kmh) {
+    // A car whose top speed is far above highway speeds is geared for cruise,
+    // not for top speed: its top gear is an overdrive that keeps the engine
+    // near 2000 rpm at 100 km/h (low speed, high load: the efficient part of
+    // the map), and it reaches top speed in a lower gear.
+    const double w_wheel = 100.0 * units::kmh / s.wheel_radius_m;
+    d.final_drive = overdrive_rpm_at_100kmh * units::rpm / w_wheel / d.ratios.back();
+    notes.push_back(concat("final drive: ratio ", fmt(d.final_drive), " so that top gear turns ",
+                           fmt(overdrive_rpm_at_100kmh), " rpm at 100 km/h (overdrive top gear: top speed at ",
+                           "rated power ", fmt(v / units::kmh), " km/h, at least ", fmt(overdrive_min_top_speed_kmh),
+                           ")"));
+    return d;
+  }
+  d.final_drive = shaft_speed / (v / s.wheel_radius_m) / d.ratios.back();
+  notes.push_back(concat("final drive: ratio ", fmt(d.final_drive), " so that top gear turns ",
+                         fmt(units::to_rpm(shaft_speed)), " rpm at ", fmt(v / units::kmh), " km/h",
+                         v < top_speed_cap_mps ? " (top speed at rated power)" : " (speed cap)"));
+  return d;
+}
+
+/// A power-split hybrid after the Toyota Hybrid System: planetary with 30
+/// sun and 78 ring teeth (the tooth counts of Toyota's and Ford's
+/// power-split transaxles), engine on the carrier, MG1 on the sun, MG2 and
+/// the final drive on the ring. MG1 is the Prius MG1 map with its torque
+/// scaled like the engine's (it must react Ns/(Ns+Nr) of the engine torque,
+/// so it keeps the Prius's torque margin); MG2 the Prius MG2 map scaled to
+/// the motor's rated power; final drive so that MG2's top speed is reached
+/// at the top speed the engine's rated power holds (capped at 180 km/h);
+/// control: engine on the best-efficiency line (`best_line_split`).
+inline power_split_car power_split_for(const vehicle_spec& s, const std::string& data_dir, const reference_files& ref,
+                                       double acc_W, double& soc_a, double& soc_b, std::vector<std::string>& notes) {
+  const engine_map_data e = engine_for(s, data_dir, ref, notes);
+  const map_engine<linear_interp> engine(e, {*e.idle_speed_rad_s});
+  const map_motor mg2(motor_for(s, data_dir, ref.split_mg2, notes));
+  const engine_map_data toyota = io::load_engine_map(data_dir + "/" + ref.atkinson);
+  const double k_mg1 = e.max_torque_Nm.maxCoeff() / toyota.max_torque_Nm.maxCoeff();
+  motor_map_data mg1_data = scale_torque(io::load_motor_map(data_dir + "/" + ref.split_mg1), k_mg1);
+  mg1_data.electrical_input_W.reset();  // the file's electrical power is lossless: use its efficiency table
+  const map_motor mg1(mg1_data);
+  const rint_battery pack = battery_for(s, data_dir, ref, notes, 200.0, 0.4, 0.8, s.motor->rated_power_kW * units::kW);
+
+  power_split_common cm;
+  cm.planetary = {30, 78, 1.0};
+  cm.final_drive_efficiency = s.final_drive.efficiency.value_or(0.97);
+  if (!s.final_drive.efficiency) notes.push_back("final drive: efficiency 0.97 (planetary lossless)");
+  const double p_e = peak_power(e).first;
+  const double v = std::min(top_speed_mps(body_of(s), p_e * cm.final_drive_efficiency), 180.0 * units::kmh);
+  cm.final_drive_ratio = s.final_drive.ratio.value_or(mg2.max_speed() / (v / s.wheel_radius_m));
+  if (!s.final_drive.ratio)
+    notes.push_back(concat("final drive: ratio ", fmt(cm.final_drive_ratio), " so that MG2 turns its top speed ",
+                           fmt(units::to_rpm(mg2.max_speed())), " rpm at ", fmt(v / units::kmh), " km/h"));
+  cm.engine_max_speed_rad_s = e.speed_rad_s[e.speed_rad_s.size() - 1];
+  cm.mg1_max_speed_rad_s = mg1.max_speed();
+  const double lo = s.battery->soc_min.value_or(0.4), hi = s.battery->soc_max.value_or(0.8), w = hi - lo;
+  cm.initial_soc = lo + 0.5 * w;
+  soc_a = cm.initial_soc;
+  soc_b = lo + 0.75 * w;
+
+  // best_line_split's defaults are for the Prius (43 kW, SoC window 0.4-0.8):
+  // the SoC levels keep their place in the window, the power thresholds
+  // (7 and 3.5 kW there) and the charge gain their share of the engine's
+  // rated power, about 1/6 and 1/12: below such loads an engine runs far
+  // from its efficient region, so the car drives electrically instead.
+  best_line_split ctl;
+  ctl.line = best_efficiency_line(engine);
+  ctl.soc_target = lo + 0.5 * w;
+  ctl.soc_low = lo + 0.125 * w;
+  ctl.soc_high = lo + 0.875 * w;
+  ctl.engine_on_W = p_e / 6.0;
+  ctl.engine_off_W = p_e / 12.0;
+  ctl.charge_gain_W = p_e;
+  notes.push_back(concat("power split: planetary 30/78, MG1 = Prius MG1 map, torque x", fmt(k_mg1),
+                         " (as the engine's); engine on the best-efficiency line, on above ",
+                         fmt(ctl.engine_on_W / 1000.0), " kW and off below ", fmt(ctl.engine_off_W / 1000.0),
+                         " kW of demand (1/6 and 1/12 of rated power), SoC target ", fmt(ctl.soc_target), " (low ",
+                         fmt(ctl.soc_low), ", high ", fmt(ctl.soc_high), "), charge gain ", fmt(p_e / 1000.0),
+                         " kW per unit SoC; fuel economy SoC-corrected from starts at ", fmt(soc_a), " and ",
+                         fmt(soc_b)));
+  return power_split_car({s.id, body_of(s), acc_W, cm, ctl, {}, {}}, engine, mg1, mg2, pack);
+}
+
+inline double accessory_W_for(const vehicle_spec& s, std::vector<std::string>& notes) {
+  if (!s.accessory_kW) notes.push_back("accessories: 0.5 kW (not in the spec)");
+  return s.accessory_kW.value_or(0.5) * units::kW;
+}
+
+}  // namespace detail
+
+/// Builds the powertrain a spec describes. `data_dir` is hevsim's data/
+/// folder (maps and batteries are read from it).
+/// @throws data_error naming the file and field if the spec cannot be built
+/// (a gear count the builder has no type for, an inconsistent power and
+/// displacement, a reference file that does not load, a parameter a
+/// powertrain rejects).
+[[nodiscard]] inline built_vehicle build_vehicle(const vehicle_spec& s, const std::string& data_dir,
+                                                 const reference_files& ref = {}) {
+  using detail::concat;
+  std::vector<std::string> notes;
+  const vehicle_body body = body_of(s);
+  if (s.road_load.abc) {
+    const drag_and_rolling eq = drag_and_rolling_of(*body.coastdown, body);
+    notes.push_back(concat("road load: A/B/C used as given (equivalent Crr ", detail::fmt(eq.rolling_coefficient),
+                           ", Cd*A ", detail::fmt(eq.drag_area_m2), " m2; B booked with rolling resistance)"));
+  }
+  const double acc_W = detail::accessory_W_for(s, notes);
+  std::optional<built_powertrain> pt;
+  double charger_efficiency = 1.0, soc_a = 0.0, soc_b = 0.0;
+  try {
+    if (s.arch == architecture::conventional) {
+      const engine_map_data e = detail::engine_for(s, data_dir, ref, notes);
+      const auto [p, w_peak] = peak_power(e);
+      const detail::driveline dl = detail::driveline_for(s, gearbox_kind::automatic, w_peak, p, 1e9, true, notes);
+      pt = detail::by_gear_count(
+          dl.ratios.size(),
+          [&](auto n) -> built_powertrain {
+            constexpr std::size_t N = decltype(n)::value;
+            typename conventional_car<N>::params pp{s.id, body, acc_W, {}, {}, {}};
+            pp.shift.overspeed_rpm = units::to_rpm(e.speed_rad_s[e.speed_rad_s.size() - 1]);
+            return conventional_car<N>(
+                pp, map_engine<linear_interp>(e, {*e.idle_speed_rad_s}),
+                detail::make_gearbox<N>(dl.ratios, dl.gear_efficiency, dl.final_drive, dl.final_drive_efficiency));
+          },
+          s, supported_gear_counts{});
+      notes.push_back("shift: hysteresis schedule (up 1500 rpm, down 1100 rpm), start-stop not modelled");
+    } else if (s.arch == architecture::parallel_hybrid) {
+      const engine_map_data e = detail::engine_for(s, data_dir, ref, notes);
+      const map_motor motor(detail::motor_for(s, data_dir, ref.motor, notes));
+      const rint_battery pack =
+          detail::battery_for(s, data_dir, ref, notes, 200.0, 0.4, 0.8, s.motor->rated_power_kW * units::kW);
+      const auto [p, w_peak] = peak_power(e);
+      const detail::driveline dl = detail::driveline_for(s, gearbox_kind::automatic, w_peak, p, 1e9, true, notes);
+      const double engine_top = e.speed_rad_s[e.speed_rad_s.size() - 1];
+      parallel_common cm;
+      cm.motor_ratio = motor.max_speed() / engine_top;
+      cm.regen_limit_W = std::min(s.motor->rated_power_kW, s.battery->max_power_kW.value_or(1e9)) * units::kW;
+      const double lo = s.battery->soc_min.value_or(0.4), hi = s.battery->soc_max.value_or(0.8), w = hi - lo;
+      semi_load_following ctl;
+      ctl.thermo.on_soc = lo + 0.6 * w;
+      ctl.thermo.off_soc = lo + 0.8 * w;
+      ctl.charge_target_soc = ctl.thermo.off_soc;
+      ctl.charge_gain_W = p;
+      ctl.charge_offset_W = 0.0625 * p;
+      const double t_max = e.max_torque_Nm.maxCoeff();
+      ctl.low_speed_cap_Nm = 0.27 * t_max;
+      ctl.cap_Nm = 0.67 * t_max;
+      cm.initial_soc = lo + 0.7 * w;
+      soc_a = cm.initial_soc;
+      soc_b = lo + 0.85 * w;
+      notes.push_back(
+          concat("control: semi-load-following, engine on below SoC ", detail::fmt(ctl.thermo.on_soc), ", off above ",
+                 detail::fmt(ctl.thermo.off_soc), "; charge gain ", detail::fmt(p / units::kW),
+                 " kW per unit SoC; torque caps ", detail::fmt(ctl.low_speed_cap_Nm), "/", detail::fmt(ctl.cap_Nm),
+                 " N*m; motor on the engine shaft at ratio ", detail::fmt(cm.motor_ratio),
+                 "; fuel economy SoC-corrected from starts at ", detail::fmt(soc_a), " and ", detail::fmt(soc_b)));
+      pt = detail::by_gear_count(
+          dl.ratios.size(),
+          [&](auto n) -> built_powertrain {
+            constexpr std::size_t N = decltype(n)::value;
+            typename parallel_car<N>::params pp{s.id, body, acc_W, cm, {}, ctl, {}, {}};
+            pp.shift.overspeed_rpm = units::to_rpm(engine_top);
+            return parallel_car<N>(
+                pp, map_engine<linear_interp>(e, {*e.idle_speed_rad_s}), motor, pack,
+                detail::make_gearbox<N>(dl.ratios, dl.gear_efficiency, dl.final_drive, dl.final_drive_efficiency));
+          },
+          s, supported_gear_counts{});
+    } else if (s.arch == architecture::power_split) {
+      pt = detail::power_split_for(s, data_dir, ref, acc_W, soc_a, soc_b, notes);
+    } else {
+      const map_motor motor(detail::motor_for(s, data_dir, ref.motor, notes));
+      const rint_battery pack =
+          detail::battery_for(s, data_dir, ref, notes, 350.0, 0.0, 1.0, s.motor->rated_power_kW * units::kW);
+      const detail::driveline dl =
+          detail::driveline_for(s, gearbox_kind::single_speed, motor.max_speed(), s.motor->rated_power_kW * units::kW,
+                                180.0 * units::kmh, false, notes);
+      series_common cm;
+      cm.motor_ratio = 1.0;
+      cm.regen_limit_W = std::min(s.motor->rated_power_kW, s.battery->max_power_kW.value_or(1e9)) * units::kW;
+      cm.initial_soc = s.battery->soc_max.value_or(1.0);
+      charger_efficiency = s.battery->charger_efficiency.value_or(0.9);
+      if (!s.battery->charger_efficiency) notes.push_back("battery: charger efficiency 0.9 (wall to battery)");
+      notes.push_back(concat("EV: starts full (SoC ", detail::fmt(cm.initial_soc),
+                             "); consumption = battery energy drawn / charger efficiency"));
+      const least_power_gear gears{1.0};
+      pt = electric_car(
+          {s.id, body, acc_W, cm, gears, {}, {}, {}}, no_engine{}, motor, pack,
+          detail::make_gearbox<1>(dl.ratios, dl.gear_efficiency, dl.final_drive, dl.final_drive_efficiency));
+    }
+  } catch (const data_error& e) {
+    const std::string what = e.what();
+    if (!s.file.empty() && what.rfind(s.file, 0) != 0) throw data_error(concat(s.file, ": ", what));
+    throw;
+  }
+  return built_vehicle{std::move(*pt), std::move(notes), charger_efficiency, soc_a, soc_b};
+}
+
+/// Builds the spec and calls `f(powertrain, built)` with the powertrain's
+/// concrete type; returns what `f` returns (the same type for every powertrain).
+/// @throws data_error as build_vehicle.
+template <class F>
+auto with_built_vehicle(const vehicle_spec& s, const std::string& data_dir, F&& f) {
+  const built_vehicle b = build_vehicle(s, data_dir);
+  return std::visit([&](const auto& pt) { return f(pt, b); }, b.powertrain);
+}
+
+}  // namespace hevsim::vehicle

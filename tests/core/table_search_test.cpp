@@ -1,0 +1,75 @@
+// axis::locate finds the interval by a guess from the mean spacing, checked
+// against its neighbours, with bisection when the guess is off. Whatever the
+// spacing, the interval must be the one the definition gives: the last
+// point at or below the query (the last interval for the top point), found
+// here by a plain scan.
+#include <doctest/doctest.h>
+
+#include <hevsim/core/table.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "support/test_support.hpp"
+
+using hevsim::axis;
+
+namespace {
+
+// Interval of x by definition: the largest i with p[i] <= x, at most n − 2.
+Eigen::Index scan_interval(const Eigen::VectorXd& p, double x) {
+  Eigen::Index i = 0;
+  while (i + 2 < p.size() && p[i + 1] <= x) ++i;
+  return i;
+}
+
+void check_axis(const std::string& label, const Eigen::VectorXd& p) {
+  CAPTURE(label);
+  const axis a(label, p);
+  std::vector<double> queries;
+  for (Eigen::Index k = 0; k < p.size(); ++k) {
+    queries.push_back(p[k]);  // on every point
+    if (k + 1 < p.size()) {
+      for (double f : {1e-12, 0.25, 0.5, 0.75, 1.0 - 1e-12}) queries.push_back(p[k] + f * (p[k + 1] - p[k]));
+    }
+  }
+  for (double x : queries) {
+    CAPTURE(x);
+    const axis::position pos = a.locate(x);
+    REQUIRE(pos.i == scan_interval(p, x));
+    CHECK_FALSE(pos.outside);
+    CHECK(pos.t >= 0.0);
+    CHECK(pos.t <= 1.0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("table search: every query lands in its interval on even and uneven axes") {
+  const int n = 40;
+  Eigen::VectorXd even(n), geometric(n), clustered(n), last_apart(5);
+  for (int k = 0; k < n; ++k) {
+    even[k] = 100.0 + 25.0 * k;
+    geometric[k] = std::pow(1.3, k);                     // the guess is far off at the low end
+    clustered[k] = k < n - 1 ? 1e-3 * k : 1000.0;          // all but one point in the first 0.1 %
+  }
+  last_apart << 14.5, 29.0, 43.5, 58.0, 179.8;            // an engine map's torque axis shape
+  check_axis("even", even);
+  check_axis("geometric", geometric);
+  check_axis("clustered", clustered);
+  check_axis("last apart", last_apart);
+  check_axis("two points", hevsim_test::vec({-1.0, 1.0}));
+}
+
+TEST_CASE("table search: outside the axis the edge intervals are used") {
+  const axis a("x", hevsim_test::vec({0.0, 1.0, 10.0}), hevsim::extrapolation::linear);
+  const axis::position below = a.locate(-1.0), above = a.locate(19.0);
+  CHECK(below.i == 0);
+  CHECK(below.outside);
+  CHECK(below.t == doctest::Approx(-1.0));
+  CHECK(above.i == 1);
+  CHECK(above.outside);
+  CHECK(above.t == doctest::Approx(2.0));  // (19 − 1) / (10 − 1)
+}

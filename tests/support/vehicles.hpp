@@ -1,0 +1,325 @@
+#pragma once
+// Whole vehicles for tests that need many of them (sweeps, property tests):
+// the thesis vehicles composed as examples/vehicles/*.hpp compose them, with
+// knobs to scale the body, engine, motor, final drive and pack. Component
+// data are loaded once per test run and only read afterwards, so vehicles
+// can be built from several threads. Also: a bit-for-bit comparison of two
+// runs' results.
+#include <hevsim/hevsim.hpp>
+
+#include <bit>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace hevsim_test {
+
+inline std::string data_path(const std::string& rel) { return std::string(HEVSIM_DATA_DIR) + "/" + rel; }
+
+/// The component data every builder draws on, loaded on first use.
+struct vehicle_data {
+  hevsim::engine_map_data tdi = hevsim::io::load_engine_map(data_path("maps/advisor_fc_ci67_vw_1p9_tdi.json"));
+  hevsim::engine_map_data saturn = hevsim::io::load_engine_map(data_path("maps/advisor_fc_si95_saturn_1p9_dohc.json"));
+  hevsim::engine_map_data prius = hevsim::io::load_engine_map(data_path("maps/advisor_fc_prius_jpn_1p5.json"));
+  hevsim::motor_map_data uqm = hevsim::io::load_motor_map(data_path("maps/advisor_mc_pm32ev_uqm_sr218n.json"));
+  hevsim::motor_map_data prius_mg1 = [] {
+    auto m = hevsim::io::load_motor_map(data_path("maps/advisor_gc_prius_jpn_mg1.json"));
+    m.electrical_input_W.reset();  // lossless in the file: use the efficiency table (as the example)
+    return m;
+  }();
+  hevsim::motor_map_data prius_mg2 = hevsim::io::load_motor_map(data_path("maps/advisor_mc_prius_jpn_mg2.json"));
+  hevsim::battery_module_data hawker =
+      hevsim::io::load_battery_module(data_path("batteries/advisor_ess_pb12_hawker_genesis_12ah.json"));
+  hevsim::battery_module_data nimh =
+      hevsim::io::load_battery_module(data_path("batteries/advisor_ess_nimh6_prius_insight.json"));
+  hevsim::cvt_map_data justy = hevsim::io::load_cvt_map(data_path("maps/advisor_tx_cvt50_subaru_justy_ecvt.json"));
+};
+
+/// Thread-safe after the first call (a function-local static).
+inline const vehicle_data& shared_vehicle_data() {
+  static const vehicle_data d;
+  return d;
+}
+
+/// A body with the thesis's wheels, air and gravity.
+inline hevsim::vehicle_body body(double mass_kg, double cd, double area_m2, double mu, double wheel_radius_m = 0.33) {
+  hevsim::vehicle_body b;
+  b.mass_kg = mass_kg;
+  b.drag_coefficient = cd;
+  b.frontal_area_m2 = area_m2;
+  b.rolling_coefficient = mu;
+  b.wheel_radius_m = wheel_radius_m;
+  return b;
+}
+
+/// What a builder varies about its base vehicle. Scales multiply the base
+/// vehicle's value; 1 everywhere (and the base body) gives the base vehicle.
+struct vehicle_knobs {
+  hevsim::vehicle_body body;       ///< the whole body replaces the base vehicle's
+  double accessory_W = 500.0;      ///< W; >= 0
+  double engine_scale = 1.0;       ///< displacement × this, at constant BMEP; > 0
+  double motor_scale = 1.0;        ///< traction-motor torque × this; > 0
+  double final_drive_scale = 1.0;  ///< final-drive ratio × this; > 0
+  double pack_scale = 1.0;         ///< thesis pack: capacity × this; measured pack: modules in series × this
+  int pack_strings = 1;            ///< measured pack: parallel strings; >= 1
+  double soc_min = 0.0;            ///< SoC window of the pack, [0, 1]
+  double soc_max = 1.0;
+  double initial_soc = 0.7;        ///< within [soc_min, soc_max]
+};
+
+// ---------------------------------------------------------------------------
+// The compositions (one type per architecture and rule set).
+// ---------------------------------------------------------------------------
+
+using namespace hevsim;
+
+using conv_manual_default = conventional<map_engine<linear_interp>, manual_gearbox_5, hysteresis_shift,
+                                         physical_conventional_rules>;
+using conv_manual_thesis = conventional<map_engine<nearest_cell>, manual_gearbox_5, thesis_shift,
+                                        thesis_conventional_rules>;
+using conv_automatic_default = conventional<map_engine<linear_interp>, automatic_gearbox_4, hysteresis_shift,
+                                            physical_conventional_rules>;
+using conv_cvt_default =
+    conventional<map_engine<linear_interp>, pushbelt_cvt, best_efficiency_ratio, physical_conventional_rules>;
+using conv_cvt_thesis =
+    conventional<map_engine<nearest_cell>, pushbelt_cvt, thesis_cvt_ratio, thesis_conventional_rules>;
+using series_default = series<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, least_power_gear, thermostat,
+                              physical_series_rules>;
+using series_thesis = series<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift, thermostat,
+                             thesis_series_rules>;
+using parallel_default = parallel<map_engine<linear_interp>, rint_battery, manual_gearbox_5, hysteresis_shift,
+                                  semi_load_following, physical_parallel_rules>;
+using parallel_thesis = parallel<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift,
+                                 semi_load_following, thesis_parallel_rules>;
+using split_default =
+    power_split<map_engine<linear_interp>, map_motor, rint_battery, best_line_split, physical_power_split_rules>;
+using split_thesis = power_split<map_engine<nearest_cell>, fixed_efficiency_generator, thesis_battery,
+                                 rules_own_control, thesis_power_split_rules>;
+using bev_default = battery_electric<rint_battery, manual_gearbox_5, least_power_gear, physical_series_rules>;
+
+namespace detail_vehicles {
+
+constexpr double idle = 800.0 * units::rpm;  // thesis idle speed
+
+/// The thesis's final-drive rule (§4.3): 3.9 for a 200–250 N·m map, else 4.8.
+inline double thesis_final_drive(double torque_axis_max_Nm) {
+  return torque_axis_max_Nm > 200.0 && torque_axis_max_Nm < 250.0 ? 3.9 : 4.8;
+}
+inline manual_gearbox_5 manual(double torque_axis_max_Nm, const vehicle_knobs& k) {
+  return thesis_manual_gearbox(thesis_final_drive(torque_axis_max_Nm) * k.final_drive_scale);
+}
+/// The thesis shift with the code's manual thresholds (§4.3).
+inline thesis_shift thesis_manual_shift(double torque_ref_Nm) {
+  thesis_shift s;
+  s.torque_ref_Nm = torque_ref_Nm;
+  s.overspeed_rpm = 6000.0;
+  s.k_high = 0.8;
+  s.k_low = 0.7;
+  return s;
+}
+inline double top_rpm(const engine_map_data& d) { return units::to_rpm(d.speed_rad_s[d.speed_rad_s.size() - 1]); }
+
+inline thesis_battery thesis_pack(double resistance_ohm, const vehicle_knobs& k) {
+  thesis_battery::params p{324.0, 13.0 * k.pack_scale, resistance_ohm};
+  p.soc_min = k.soc_min;
+  p.soc_max = k.soc_max;
+  return thesis_battery(p);
+}
+inline rint_battery measured_pack(const battery_module_data& m, int base_series, const vehicle_knobs& k) {
+  rint_battery::params p{static_cast<int>(base_series * k.pack_scale + 0.5), k.pack_strings, 25.0};
+  p.soc_min = k.soc_min;
+  p.soc_max = k.soc_max;
+  return rint_battery(m, p);
+}
+inline map_motor uqm_motor(const vehicle_knobs& k) {
+  return map_motor(scale_torque(shared_vehicle_data().uqm, k.motor_scale));
+}
+
+}  // namespace detail_vehicles
+
+// ---------------------------------------------------------------------------
+// Builders. Base vehicles: the default knobs below each builder's name.
+// ---------------------------------------------------------------------------
+
+/// 1996 VW Passat TDI: 1474 kg, Cd 0.34, A 1.9 m², μ 0.0065, 1.9 L TDI.
+inline vehicle_knobs passat_knobs() { return {body(1474, 0.34, 1.9, 0.0065)}; }
+
+template <class PT>
+PT make_conv_manual(const vehicle_knobs& k) {
+  using namespace detail_vehicles;
+  const engine_map_data d = scale_displacement(shared_vehicle_data().tdi, 1.9 * k.engine_scale);
+  typename PT::params p{"passat", k.body, k.accessory_W, {}, {}, {}};
+  if constexpr (std::is_same_v<decltype(p.shift), thesis_shift>) p.shift = thesis_manual_shift(d.torque_Nm.maxCoeff());
+  else p.shift.overspeed_rpm = top_rpm(d);
+  return PT(p, typename PT::engine_type(d, {idle}), manual(d.torque_Nm.maxCoeff(), k));
+}
+
+/// 1996 Chevrolet Lumina: 1500 kg, Cd 0.30, A 2.05 m², μ 0.0075, Saturn map at 3.4 L, 4-speed automatic.
+inline vehicle_knobs lumina_knobs() { return {body(1500, 0.30, 2.05, 0.0075)}; }
+
+inline conv_automatic_default make_conv_automatic(const vehicle_knobs& k) {
+  using namespace detail_vehicles;
+  const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 3.4 * k.engine_scale);
+  conv_automatic_default::params p{"lumina", k.body, k.accessory_W, {}, {}, {}};
+  p.shift.overspeed_rpm = top_rpm(d);
+  automatic_gearbox_4 g = thesis_automatic_gearbox();
+  g.final_drive_ratio *= k.final_drive_scale;
+  return {p, map_engine<linear_interp>(d, {idle}), g};
+}
+
+/// 1996 Saturn SL with the Subaru Justy push-belt CVT: 1300 kg, Cd 0.29, A 1.9 m², μ 0.0075.
+inline vehicle_knobs saturn_knobs() { return {body(1300, 0.29, 1.9, 0.0075)}; }
+
+inline conv_cvt_default make_conv_cvt_default(const vehicle_knobs& k) {
+  const map_engine<linear_interp> engine(scale_displacement(shared_vehicle_data().saturn, 1.9 * k.engine_scale),
+                                         {detail_vehicles::idle});
+  return {{"saturn_cvt", k.body, k.accessory_W, best_efficiency_ratio(engine), {}, {}}, engine,
+          pushbelt_cvt(shared_vehicle_data().justy, {})};
+}
+inline conv_cvt_thesis make_conv_cvt_thesis(const vehicle_knobs& k) {
+  const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 1.9 * k.engine_scale);
+  thesis_cvt_ratio ratio;
+  ratio.torque_ref_Nm = d.torque_Nm.maxCoeff();
+  return {{"saturn_cvt", k.body, k.accessory_W, ratio, {}, {}}, map_engine<nearest_cell>(d, {detail_vehicles::idle}),
+          pushbelt_cvt(shared_vehicle_data().justy, {})};
+}
+
+/// 1997 WVU FutureCar (series): 1800 kg, Cd 0.30, A 2.05 m², μ 0.005, Saturn map at 1.6 L, UQM motor, thesis pack.
+inline vehicle_knobs futurecar97_knobs() {
+  vehicle_knobs k{body(1800, 0.30, 2.05, 0.005)};
+  k.initial_soc = 0.8;
+  return k;
+}
+
+template <class PT>
+PT make_series(const vehicle_knobs& k) {
+  using namespace detail_vehicles;
+  const map_motor motor = uqm_motor(k);
+  const double tmax = shared_vehicle_data().uqm.torque_Nm.maxCoeff();  // the base motor picks the final drive
+  const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 1.6 * k.engine_scale);
+  series_common common;
+  common.initial_soc = k.initial_soc;
+  typename PT::params p{"futurecar97", k.body, k.accessory_W, common, {}, {}, {}, {}};
+  if constexpr (std::is_same_v<decltype(p.shift), thesis_shift>) p.shift = thesis_manual_shift(tmax);
+  else p.shift = least_power_gear{common.motor_ratio};
+  return PT(p, typename PT::engine_type(d, {idle}), motor, thesis_pack(0.52, k), manual(tmax, k));
+}
+
+/// The FutureCar 1997 as a battery EV (no engine), with 27 Hawker Genesis 12 Ah modules.
+inline vehicle_knobs bev_knobs() {
+  vehicle_knobs k{body(1700, 0.30, 2.05, 0.005)};
+  k.initial_soc = 0.95;
+  return k;
+}
+
+inline bev_default make_bev(const vehicle_knobs& k) {
+  using namespace detail_vehicles;
+  series_common common;
+  common.initial_soc = k.initial_soc;
+  const double tmax = shared_vehicle_data().uqm.torque_Nm.maxCoeff();
+  return {{"bev", k.body, k.accessory_W, common, least_power_gear{common.motor_ratio}, {}, {}, {}}, no_engine{},
+          uqm_motor(k), measured_pack(shared_vehicle_data().hawker, 27, k), manual(tmax, k)};
+}
+
+/// 1998 WVU FutureCar (parallel): 1584 kg, Cd 0.31, A 2.05 m², μ 0.0065, Saturn map at 1.6 L, UQM motor;
+/// default rules with 27 Hawker modules, thesis rules with the thesis pack.
+inline vehicle_knobs futurecar98_knobs() { return {body(1584, 0.31, 2.05, 0.0065)}; }
+
+template <class PT>
+PT make_parallel(const vehicle_knobs& k) {
+  using namespace detail_vehicles;
+  const map_motor motor = uqm_motor(k);
+  const double tmax = shared_vehicle_data().uqm.torque_Nm.maxCoeff();
+  const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 1.6 * k.engine_scale);
+  parallel_common common;
+  common.initial_soc = k.initial_soc;
+  typename PT::params p{"futurecar98", k.body, k.accessory_W, common, {}, {}, {}, {}};
+  const typename PT::engine_type engine(d, {idle});
+  if constexpr (std::is_same_v<decltype(p.shift), thesis_shift>) {
+    p.shift = thesis_manual_shift(tmax);
+    return PT(p, engine, motor, thesis_pack(0.52, k), manual(tmax, k));
+  } else {
+    p.shift.overspeed_rpm = units::to_rpm(motor.max_speed()) / common.motor_ratio;  // keep the motor in its map
+    return PT(p, engine, motor, measured_pack(shared_vehicle_data().hawker, 27, k), manual(tmax, k));
+  }
+}
+
+/// 1997 Toyota Prius from its measured parts: 1368 kg, Cd 0.30, A 1.746 m², Crr 0.009, wheel 0.287 m,
+/// 40 NiMH modules, 700 W accessories.
+inline vehicle_knobs prius_measured_knobs() {
+  vehicle_knobs k{body(1368, 0.30, 1.746, 0.009, 0.287), 700.0};
+  k.initial_soc = 0.6;
+  return k;
+}
+
+inline split_default make_split_default(const vehicle_knobs& k) {
+  const vehicle_data& v = shared_vehicle_data();
+  const engine_map_data d = scale_displacement(v.prius, v.prius.displacement_L * k.engine_scale);
+  const map_engine<linear_interp> engine(d, {*d.idle_speed_rad_s});
+  power_split_common common;
+  common.planetary = {30, 78, 1.0};
+  common.final_drive_ratio = 3.93 * k.final_drive_scale;
+  common.final_drive_efficiency = 1.0;
+  common.initial_soc = k.initial_soc;
+  common.engine_max_speed_rad_s = 4000.0 * units::rpm;
+  common.mg1_max_speed_rad_s = 5500.0 * units::rpm;
+  best_line_split control;
+  control.line = best_efficiency_line(engine);
+  return {{"prius_measured", k.body, k.accessory_W, common, control, {}, {}}, engine, map_motor(v.prius_mg1),
+          map_motor(scale_torque(v.prius_mg2, k.motor_scale)), detail_vehicles::measured_pack(v.nimh, 40, k)};
+}
+
+/// 1997 Toyota Prius in the thesis configuration: 1200 kg, Cd 0.30, A 1.9 m², μ 0.0055, Saturn map at 1.5 L,
+/// UQM map ÷ 3 as MG2, the thesis alternator as MG1, thesis pack with 0.28 Ω.
+inline vehicle_knobs prius_thesis_knobs() { return {body(1200, 0.30, 1.9, 0.0055)}; }
+
+inline split_thesis make_split_thesis(const vehicle_knobs& k) {
+  const vehicle_data& v = shared_vehicle_data();
+  const engine_map_data d = scale_displacement(v.saturn, 1.5 * k.engine_scale);
+  power_split_common common;
+  common.planetary = {50, 100, 1.0};
+  common.final_drive_ratio = 2.15 * k.final_drive_scale;
+  common.initial_soc = k.initial_soc;
+  common.engine_max_speed_rad_s = d.speed_rad_s.maxCoeff();
+  return {{"prius_thesis", k.body, k.accessory_W, common, {}, {}, {}},
+          map_engine<nearest_cell>(d, {detail_vehicles::idle}), fixed_efficiency_generator{0.90, 0.98, 1.0},
+          map_motor(scale_torque(v.uqm, k.motor_scale / 3.0)), detail_vehicles::thesis_pack(0.28, k)};
+}
+
+// ---------------------------------------------------------------------------
+
+/// True if every number of the two results has the same bits (NaN included).
+inline bool bit_identical(const run_result& a, const run_result& b) {
+  bool same = a.vehicle == b.vehicle && a.cycle == b.cycle && a.variant == b.variant;
+  auto eq = [&](double x, double y) {
+    same = same && std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  };
+  for (auto [x, y] : {std::pair{a.duration_s, b.duration_s}, {a.distance_m, b.distance_m}, {a.fuel_J, b.fuel_J},
+                      {a.fuel_L, b.fuel_L}, {a.engine_output_J, b.engine_output_J},
+                      {a.motor_electrical_J, b.motor_electrical_J}, {a.initial_soc, b.initial_soc},
+                      {a.final_soc, b.final_soc}})
+    eq(x, y);
+  auto ledger_eq = [&](const auto& sa, const auto& sb) {
+    std::vector<double> va, vb;
+    detail::for_each_member(sa, [&](const char*, double v) { va.push_back(v); });
+    detail::for_each_member(sb, [&](const char*, double v) { vb.push_back(v); });
+    for (std::size_t i = 0; i < va.size(); ++i) eq(va[i], vb[i]);
+  };
+  ledger_eq(a.ledger.sources, b.ledger.sources);
+  ledger_eq(a.ledger.sinks, b.ledger.sinks);
+  ledger_eq(a.ledger.stored, b.ledger.stored);
+  std::vector<limit_counter> ca, cb;
+  detail::for_each_member(a.counters, [&](const char*, const limit_counter& c) { ca.push_back(c); });
+  detail::for_each_member(b.counters, [&](const char*, const limit_counter& c) { cb.push_back(c); });
+  for (std::size_t i = 0; i < ca.size(); ++i) {
+    same = same && ca[i].steps == cb[i].steps;
+    eq(ca[i].seconds, cb[i].seconds);
+    eq(ca[i].worst, cb[i].worst);
+    eq(ca[i].energy_J, cb[i].energy_J);
+  }
+  return same;
+}
+
+}  // namespace hevsim_test

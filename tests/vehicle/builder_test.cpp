@@ -1,0 +1,209 @@
+// Unit tests for vehicle/builder.hpp: the powertrain a spec builds has the
+// rated powers and energies the spec asks for, and every value the spec
+// leaves out appears as an assumption.
+#include <doctest/doctest.h>
+
+#include <hevsim/core/error.hpp>
+#include <hevsim/io/json_data.hpp>
+#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/builder.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <variant>
+
+using namespace hevsim;
+using namespace hevsim::vehicle;
+
+namespace {
+const std::string data_dir = std::string(HEVSIM_TEST_DATA_DIR) + "/../../data";
+
+vehicle_spec spec_of(const char* text) { return io::parse_vehicle(nlohmann::json::parse(text), "test.json"); }
+
+const char* base = R"("test_mass_kg": 1400, "wheel_radius_m": 0.3,
+  "road_load": {"drag_coefficient": 0.3, "frontal_area_m2": 2.2, "rolling_coefficient": 0.009})";
+
+std::string with_base(const std::string& rest) { return "{" + std::string(base) + ", " + rest + "}"; }
+
+bool mentions(const built_vehicle& b, const std::string& what) {
+  return std::any_of(b.assumptions.begin(), b.assumptions.end(),
+                     [&](const std::string& a) { return a.find(what) != std::string::npos; });
+}
+
+// Largest full-load power at the curve's nodes of a map file, and its speed (computed here, not by the builder).
+std::pair<double, double> reference_peak(const std::string& file) {
+  const auto d = io::load_engine_map(data_dir + "/maps/" + file);
+  std::pair<double, double> best{0, 0};
+  for (Eigen::Index k = 0; k < d.curve_speed_rad_s.size(); ++k)
+    best =
+        std::max(best, std::pair<double, double>{d.max_torque_Nm[k] * d.curve_speed_rad_s[k], d.curve_speed_rad_s[k]});
+  return best;
+}
+}  // namespace
+
+TEST_CASE("builder: a conventional car gets the rated power and a generic 6-speed automatic") {
+  const auto s = spec_of(with_base(R"("id": "c", "architecture": "conventional",
+      "engine": {"type": "spark_ignition", "rated_power_kW": 120})")
+                             .c_str());
+  const built_vehicle b = build_vehicle(s, data_dir);
+  REQUIRE(std::holds_alternative<conventional_car<6>>(b.powertrain));
+  const auto& car = std::get<conventional_car<6>>(b.powertrain);
+  const auto [p_ref, w_peak] = reference_peak("advisor_fc_si95_saturn_1p9_dohc.json");
+  CHECK(car.engine().max_torque(w_peak) * w_peak == doctest::Approx(120000.0));
+  CHECK(car.accessory_W() == 500.0);
+  CHECK(mentions(b, "accessories: 0.5 kW"));
+  CHECK(mentions(b, "generic automatic ratios"));
+  CHECK(mentions(b, "idle speed 800 rpm"));
+  CHECK(mentions(b, "final drive: efficiency 0.97"));
+  // Its top speed at 120 kW (P·η = F(V)·V) is far above 150 km/h, so top gear
+  // is an overdrive: 2000 rpm at 100 km/h, wheel speed (100 / 3.6) / 0.3 m.
+  CHECK(top_speed_mps(car.body(), 120000.0 * 0.94 * 0.97) > 150.0 / 3.6);
+  CHECK(car.gearbox().input_speed(6, 100.0 / 3.6 / 0.3) == doctest::Approx(2000.0 * units::rpm));
+  CHECK(mentions(b, "overdrive top gear"));
+}
+
+TEST_CASE("builder: an engine vehicle slower than 150 km/h has top gear geared for its top speed") {
+  // 25 kW: at 150 km/h (41.7 m/s) the road load alone takes about 34 kW
+  // (drag 0.5 · 1.2 · 0.66 m² · 41.7² = 687 N, rolling 124 N), so the top
+  // speed is below 150 km/h.
+  const auto s = spec_of(with_base(R"("id": "s", "architecture": "conventional",
+      "engine": {"type": "spark_ignition", "rated_power_kW": 25})")
+                             .c_str());
+  const built_vehicle b = build_vehicle(s, data_dir);
+  const auto& car = std::get<conventional_car<6>>(b.powertrain);
+  const auto [p_ref, w_peak] = reference_peak("advisor_fc_si95_saturn_1p9_dohc.json");
+  const double v_top = top_speed_mps(car.body(), 25000.0 * 0.94 * 0.97);
+  CHECK(v_top < 150.0 / 3.6);
+  // Top gear (0.69) turns the peak-power speed at that top speed.
+  CHECK(car.gearbox().input_speed(6, v_top / 0.3) == doctest::Approx(w_peak));
+}
+
+TEST_CASE("builder: a power split gets a 30/78 planetary and control scaled to the engine and SoC window") {
+  const auto s = spec_of(with_base(R"("id": "p", "architecture": "power_split",
+      "engine": {"type": "atkinson", "rated_power_kW": 72}, "motor": {"rated_power_kW": 60},
+      "battery": {"energy_kWh": 1.3, "soc_min": 0.4, "soc_max": 0.8}, "final_drive": {"efficiency": 0.95})")
+                             .c_str());
+  const built_vehicle b = build_vehicle(s, data_dir);
+  REQUIRE(std::holds_alternative<power_split_car>(b.powertrain));
+  const auto& car = std::get<power_split_car>(b.powertrain);
+  const auto& cm = car.common();
+  CHECK(cm.planetary.sun_teeth == 30);
+  CHECK(cm.planetary.ring_teeth == 78);
+  CHECK(cm.final_drive_efficiency == 0.95);
+  // MG2: the Prius MG2 map (top speed 6000 rpm) at 60 kW; final drive puts
+  // 6000 rpm at the top speed 72 kW × 0.95 holds, capped at 180 km/h (50 m/s).
+  const double v_top = std::min(top_speed_mps(car.body(), 72000.0 * 0.95), 50.0);
+  CHECK(car.motor().max_speed() == doctest::Approx(6000.0 * units::rpm));
+  CHECK(cm.final_drive_ratio * v_top / 0.3 == doctest::Approx(6000.0 * units::rpm));
+  // MG1: the Prius MG1 map with torque × (engine torque / Prius engine torque)
+  // = 72 kW / the Prius map's peak power (both maps at their own speeds).
+  const auto [p_prius, w_prius] = reference_peak("advisor_fc_prius_jpn_1p5.json");
+  const auto mg1_file = io::load_motor_map(data_dir + "/maps/advisor_gc_prius_jpn_mg1.json");
+  CHECK(car.generator().max_torque(100.0) ==
+        doctest::Approx(map_motor(mg1_file).max_torque(100.0) * 72000.0 / p_prius));
+  // Control: SoC levels at 1/2, 1/8 and 7/8 of the window 0.4-0.8; engine
+  // thresholds 1/6 and 1/12 of 72 kW; correction starts at 0.6 and 0.7.
+  const auto& ctl = car.controller();
+  CHECK(ctl.soc_target == doctest::Approx(0.6));
+  CHECK(ctl.soc_low == doctest::Approx(0.45));
+  CHECK(ctl.soc_high == doctest::Approx(0.75));
+  CHECK(ctl.engine_on_W == doctest::Approx(12000.0));
+  CHECK(ctl.engine_off_W == doctest::Approx(6000.0));
+  CHECK(b.soc_start_a == doctest::Approx(0.6));
+  CHECK(b.soc_start_b == doctest::Approx(0.7));
+}
+
+TEST_CASE("builder: a displacement scales torque at constant BMEP and stretches speed to the rated power") {
+  const auto s = spec_of(with_base(R"("id": "d", "architecture": "conventional",
+      "engine": {"type": "diesel", "rated_power_kW": 110, "displacement_L": 2.0},
+      "gearbox": {"type": "manual", "ratios": [3.6, 2.1, 1.4, 1.0, 0.8], "efficiency": 0.97},
+      "final_drive": {"ratio": 3.4, "efficiency": 0.98}, "accessory_kW": 0.3)")
+                             .c_str());
+  const built_vehicle b = build_vehicle(s, data_dir);
+  REQUIRE(std::holds_alternative<conventional_car<5>>(b.powertrain));
+  const auto& car = std::get<conventional_car<5>>(b.powertrain);
+  const auto [p_ref, w_peak] = reference_peak("advisor_fc_ci67_vw_1p9_tdi.json");
+  const double k_t = 2.0 / 1.9, k_w = 110000.0 / (p_ref * k_t);  // the TDI map is 1.9 L
+  CHECK(car.engine().max_torque(w_peak * k_w) * w_peak * k_w == doctest::Approx(110000.0));
+  CHECK(car.gearbox().final_drive_ratio == 3.4);
+  CHECK(car.gearbox().final_drive_efficiency == 0.98);
+  CHECK(car.accessory_W() == doctest::Approx(300.0));
+  CHECK_FALSE(mentions(b, "accessories:"));
+  CHECK_FALSE(mentions(b, "final drive: ratio"));
+}
+
+TEST_CASE("builder: a battery EV gets the rated motor power and pack energy") {
+  const auto s = spec_of(with_base(R"("id": "e", "architecture": "battery_electric",
+      "motor": {"rated_power_kW": 150, "max_speed_rpm": 10000},
+      "battery": {"energy_kWh": 60, "nominal_voltage_V": 360, "charger_efficiency": 0.88})")
+                             .c_str());
+  const built_vehicle b = build_vehicle(s, data_dir);
+  REQUIRE(std::holds_alternative<electric_car>(b.powertrain));
+  const auto& ev = std::get<electric_car>(b.powertrain);
+  CHECK(ev.motor().max_speed() == doctest::Approx(10000.0 * units::rpm));
+  double peak = 0.0;
+  for (double w = 1.0; w <= ev.motor().max_speed(); w += 1.0) peak = std::max(peak, ev.motor().max_torque(w) * w);
+  CHECK(peak == doctest::Approx(150000.0).epsilon(1e-3));  // sampled every rad/s
+  // 360 V / 7.2 V = 50 modules; 60 kWh / (50 × 7.2 V) = 166.67 A·h.
+  CHECK(ev.battery().nominal_voltage() == doctest::Approx(360.0));
+  CHECK(ev.battery().capacity_Ah() == doctest::Approx(60000.0 / 360.0));
+  CHECK(b.charger_efficiency == 0.88);
+  CHECK(mentions(b, "SoC window 0-1"));
+}
+
+TEST_CASE("builder: a parallel hybrid with the EPA A/B/C road load keeps the coefficients") {
+  const auto s = spec_of(R"({"id": "h", "architecture": "parallel_hybrid", "test_mass_kg": 1500,
+      "wheel_radius_m": 0.31, "road_load": {"A_lbf": 30, "B_lbf_per_mph": 0.2, "C_lbf_per_mph2": 0.018},
+      "engine": {"type": "atkinson", "rated_power_kW": 70}, "motor": {"rated_power_kW": 50},
+      "battery": {"energy_kWh": 1.3, "soc_min": 0.4, "soc_max": 0.8}})");
+  const built_vehicle b = build_vehicle(s, data_dir);
+  REQUIRE(std::holds_alternative<parallel_car<6>>(b.powertrain));
+  const auto& car = std::get<parallel_car<6>>(b.powertrain);
+  REQUIRE(car.body().coastdown);
+  CHECK(car.body().coastdown->a_N == doctest::Approx(30.0 * 4.4482216152605));
+  CHECK(mentions(b, "road load: A/B/C used as given"));
+  CHECK(mentions(b, "nominal voltage 200 V"));
+  // Starts of the SoC correction at 70 % and 85 % of the window 0.4-0.8.
+  CHECK(b.soc_start_a == doctest::Approx(0.68));
+  CHECK(b.soc_start_b == doctest::Approx(0.74));
+}
+
+TEST_CASE("builder: a gear count without a type is a data_error naming the file and field") {
+  const auto s = spec_of(with_base(R"("id": "g", "architecture": "conventional",
+      "engine": {"type": "spark_ignition", "rated_power_kW": 90},
+      "gearbox": {"type": "automatic", "ratios": [4.7, 3.1, 2.1, 1.7, 1.3, 1.0, 0.8]})")
+                             .c_str());
+  CHECK_THROWS_WITH_AS((void)build_vehicle(s, data_dir),
+                       doctest::Contains("test.json: field 'gearbox.ratios' has 7 gears"), data_error);
+}
+
+TEST_CASE("builder: displacement and rated power that do not fit the map are rejected") {
+  const auto s = spec_of(with_base(R"("id": "x", "architecture": "conventional",
+      "engine": {"type": "spark_ignition", "rated_power_kW": 400, "displacement_L": 1.0})")
+                             .c_str());
+  CHECK_THROWS_WITH_AS((void)build_vehicle(s, data_dir), doctest::Contains("engine.displacement_L"), data_error);
+}
+
+TEST_CASE("builder: top speed of a pure C V² body is the cube root of P over C") {
+  vehicle_body b;
+  b.mass_kg = 1000.0;
+  b.coastdown = coastdown_coefficients{0.0, 0.0, 0.4};
+  // 0.4 V³ = 40 kW → V³ = 100000 → V = 46.4159 m/s
+  CHECK(top_speed_mps(b, 40000.0) == doctest::Approx(46.4159).epsilon(1e-5));
+}
+
+TEST_CASE("builder: with_built_vehicle hands f the concrete powertrain") {
+  const auto s = spec_of(with_base(R"("id": "w", "architecture": "conventional",
+      "engine": {"type": "spark_ignition", "rated_power_kW": 90}, "gearbox": {"type": "manual"})")
+                             .c_str());
+  const int gears = with_built_vehicle(s, data_dir, [](const auto& pt, const built_vehicle& b) {
+    CHECK_FALSE(b.assumptions.empty());
+    using PT = std::decay_t<decltype(pt)>;
+    if constexpr (requires { PT::gearbox_type::gear_count; })
+      return static_cast<int>(PT::gearbox_type::gear_count);
+    else
+      return 0;  // power split: no stepped gearbox
+  });
+  CHECK(gears == 5);  // the generic manual set
+}

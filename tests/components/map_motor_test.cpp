@@ -124,6 +124,20 @@ TEST_CASE("map_motor: the measured model flags a look-up outside the map's axes"
   CHECK_FALSE(m.run(300.0, 100.0).outside_map);
 }
 
+TEST_CASE("map_motor: above its top speed the measured model holds the edge's efficiency and creates no energy") {
+  const map_motor m = sr218();
+  const double w_top = 7500.0 * 2.0 * units::pi / 60.0;  // 785.4 rad/s, the speed axis's last point
+  for (double t : {50.0, -50.0, 150.0, -150.0}) {
+    CAPTURE(t);
+    const motor_point edge = m.run(w_top, t), beyond = m.run(1.3 * w_top, t);
+    // P_e(T, 1.3 ω_top) = 1.3 · P_e(T, ω_top): the same P_e/P_m as at the edge.
+    CHECK(beyond.electrical_W == rel(1.3 * edge.electrical_W));
+    CHECK(beyond.electrical_W / beyond.mechanical_W == rel(edge.electrical_W / edge.mechanical_W));
+    CHECK(beyond.loss_W >= 0.0);  // the edge's own loss, scaled: never negative
+    CHECK(beyond.outside_map);
+  }
+}
+
 // ---------------------------------------------------------------- thesis model
 
 TEST_CASE("map_motor: the thesis model at 170 N·m and 1600 rpm reads the 175 N·m 1500 rpm cell times 1.1") {

@@ -113,7 +113,12 @@ class map_motor {
       const bool out = speed_rad_s < d_.speed_rad_s[0] || speed_rad_s > d_.speed_rad_s[d_.speed_rad_s.size() - 1] ||
                        torque_Nm < d_.torque_Nm[0] || torque_Nm > d_.torque_Nm[d_.torque_Nm.size() - 1];
       if (elec_) {
-        const double pe = elec_->operator()(torque_Nm, speed_rad_s).value;
+        // Above the speed axis the table holds its edge: scaling the edge's
+        // electrical power by ω/ω_edge holds the edge's efficiency instead, so
+        // that no point beyond the data delivers more than it draws.
+        const double w_edge = d_.speed_rad_s[d_.speed_rad_s.size() - 1];
+        double pe = elec_->operator()(torque_Nm, speed_rad_s).value;
+        if (speed_rad_s > w_edge) pe *= speed_rad_s / w_edge;
         const double eta = pm > 0.0 ? pm / pe : (pm < 0.0 && pe < 0.0 ? pe / pm : 0.0);
         return {pm, pe, pe - pm, eta, out, false};
       }

@@ -2,13 +2,14 @@
 // Two baselines for the composed default Passat (bench::default_passat()):
 //
 // - hand_written_passat: the same vehicle as one plain loop, with the
-//   physics of physical_conventional_rules, hysteresis_shift and
+//   physics of the composed conventional_vehicle (wheels, gearbox, engine
+//   drive), hysteresis_shift and
 //   map_engine<linear_interp> written out in place, for a key-on, flat,
 //   warm cycle. It keeps the totals the composed run keeps (every ledger
 //   account a conventional car uses and the limit counters it can hit).
-// - virtual_passat: the same composition with engine, gearbox and shift
-//   schedule behind abstract base classes (runtime polymorphism), run by
-//   the library's own rule set and simulate().
+// - virtual_passat_type: the same composition of parts with engine, gearbox
+//   and shift schedule behind abstract base classes (runtime polymorphism),
+//   run by simulate().
 //
 // cycle_bench.cpp checks that both give the composed vehicle's numbers
 // before it times anything.
@@ -40,9 +41,10 @@ struct hand_written_totals {
 class hand_written_passat {
  public:
   explicit hand_written_passat(const vehicles::default_conventional<manual_gearbox_5>& v)
-      : body_(v.body()), gb_(v.gearbox()), shift_(v.shift()), acc_W_(v.accessory_W()),
-        idle_(v.engine().idle_speed()), lhv_(v.engine().data().lhv_J_per_g), cold_(v.cold_start()) {
-    const engine_map_data& d = v.engine().data();
+      : body_(v.body()), gb_(v.shaft_part<0>().gearbox), shift_(v.shaft_part<0>().shift),
+        acc_W_(v.drive().accessory_W), idle_(v.drive().engine.idle_speed()),
+        lhv_(v.drive().engine.data().lhv_J_per_g), cold_(v.drive().cold_start) {
+    const engine_map_data& d = v.drive().engine.data();
     fuel_ = table2d<linear_interp>("fuel", axis("torque", d.torque_Nm, extrapolation::linear),
                                    axis("speed", d.speed_rad_s), d.fuel_rate_g_per_s);
     wot_ = table1d<linear_interp>("wot", axis("curve speed", d.curve_speed_rad_s), d.max_torque_Nm);
@@ -232,8 +234,8 @@ class hand_written_passat {
 // ---------------------------------------------------------------------------
 // Runtime polymorphism: the same parts behind abstract interfaces.
 
-/// An engine as an interface (what physical_conventional_rules and
-/// hysteresis_shift ask of it).
+/// An engine as an interface (what parts::engine_drive and hysteresis_shift
+/// ask of it).
 struct virtual_engine {
   virtual ~virtual_engine() = default;
   [[nodiscard]] virtual engine_fuel fuel(double speed_rad_s, double torque_Nm) const noexcept = 0;
@@ -283,45 +285,47 @@ struct hysteresis_shift_impl final : virtual_shift {
   hysteresis_shift s_;
 };
 
-/// The default Passat as a Powertrain whose parts are reached through
-/// virtual calls; the step is the library's physical_conventional_rules.
-class virtual_passat {
- public:
-  using gearbox_type = virtual_gearbox;
-  using state_type = conventional_state;
-  using output_type = conventional_output;
-  using acceleration = five_point_acceleration;
-
-  explicit virtual_passat(const vehicles::default_conventional<manual_gearbox_5>& v)
-      : id_(v.vehicle_id()), body_(v.body()), acc_W_(v.accessory_W()), cold_(v.cold_start()),
-        engine_(std::make_unique<map_engine_impl>(v.engine())),
-        gearbox_(std::make_unique<stepped_gearbox_impl>(v.gearbox())),
-        shift_(std::make_unique<hysteresis_shift_impl>(v.shift())) {}
-
-  [[nodiscard]] state_type initial_state(const drive_cycle&) const noexcept { return {}; }
-  [[nodiscard]] output_type step(state_type& s, const drive_cycle& c, std::size_t k) const noexcept {
-    return physical_conventional_rules{}.step(*this, s, c, k);
-  }
-  [[nodiscard]] reporting_units conventions() const noexcept { return physical_conventional_rules::conventions; }
-  [[nodiscard]] const std::string& vehicle_id() const noexcept { return id_; }
-  [[nodiscard]] std::string variant_name() const { return "virtual"; }
-  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine_->fuel_J_per_L(); }
-
-  [[nodiscard]] const vehicle_body& body() const noexcept { return body_; }
-  [[nodiscard]] const virtual_engine& engine() const noexcept { return *engine_; }
-  [[nodiscard]] const virtual_gearbox& gearbox() const noexcept { return *gearbox_; }
-  [[nodiscard]] const virtual_shift& shift() const noexcept { return *shift_; }
-  [[nodiscard]] const linear_cold_start& cold_start() const noexcept { return cold_; }
-  [[nodiscard]] double accessory_W() const noexcept { return acc_W_; }
-
- private:
-  std::string id_;
-  vehicle_body body_;
-  double acc_W_;
-  linear_cold_start cold_;
-  std::unique_ptr<virtual_engine> engine_;
-  std::unique_ptr<virtual_gearbox> gearbox_;
-  std::unique_ptr<virtual_shift> shift_;
+/// Handles on the interfaces with the shapes the parts expect of an engine,
+/// a gearbox and a shift schedule: every call through them is virtual.
+struct engine_ref {
+  std::shared_ptr<const virtual_engine> e;
+  engine_fuel fuel(double w, double t) const noexcept { return e->fuel(w, t); }
+  double max_torque(double w) const noexcept { return e->max_torque(w); }
+  double closed_throttle_torque(double w) const noexcept { return e->closed_throttle_torque(w); }
+  double idle_speed() const noexcept { return e->idle_speed(); }
+  double fuel_J_per_L() const noexcept { return e->fuel_J_per_L(); }
 };
+struct gearbox_ref {
+  static constexpr std::size_t gear_count = 5;
+  double final_drive_efficiency = 1.0;
+  std::shared_ptr<const virtual_gearbox> g;
+  double input_speed(std::size_t gear, double w) const noexcept { return g->input_speed(gear, w); }
+  double gear_efficiency(std::size_t gear, double w) const noexcept { return g->gear_efficiency(gear, w); }
+};
+struct shift_ref {
+  std::shared_ptr<const virtual_shift> s;
+  std::size_t select(const gearbox_ref& gb, const engine_ref& e, const shift_query& q) const noexcept {
+    return s->select(*gb.g, *e.e, q);
+  }
+};
+
+/// The default Passat composed from the same parts as the library's, with
+/// engine, gearbox and shift schedule reached through virtual calls.
+using virtual_passat_type = parts::composed<parts::wheels, parts::chain<parts::stepped_transmission<gearbox_ref, shift_ref>>,
+                                            parts::engine_drive<engine_ref>, parts::no_bus, parts::no_control>;
+
+inline virtual_passat_type make_virtual_passat(const vehicles::default_conventional<manual_gearbox_5>& v) {
+  const auto& t = v.shaft_part<0>();
+  const auto& d = v.drive();
+  gearbox_ref gb{t.gearbox.final_drive_efficiency, std::make_shared<const stepped_gearbox_impl>(t.gearbox)};
+  return {{v.vehicle_id(), v.body(), 0.0},
+          v.wheels(),
+          parts::chain(parts::stepped_transmission<gearbox_ref, shift_ref>{
+              gb, shift_ref{std::make_shared<const hysteresis_shift_impl>(t.shift)}}),
+          parts::engine_drive<engine_ref>{engine_ref{std::make_shared<const map_engine_impl>(d.engine)}, d.accessory_W,
+                                          d.cold_start},
+          parts::no_bus{},
+          parts::no_control{}};
+}
 
 }  // namespace bench

@@ -101,10 +101,12 @@ void shift_decision(benchmark::State& state, const Shift& shift) {
   const double r = pt.body().wheel_radius_m;
   walk(state, [&](std::size_t i) {
     const shift_query q{1 + i % 5, v[i] / r, p[i], 500.0, since[i], 100};
-    return shift.select(pt.gearbox(), pt.engine(), q);
+    return shift.select(pt.shaft_part<0>().gearbox, pt.drive().engine, q);
   });
 }
-void BM_gear_hysteresis(benchmark::State& state) { shift_decision(state, bench::default_passat().shift()); }
+void BM_gear_hysteresis(benchmark::State& state) {
+  shift_decision(state, bench::default_passat().shaft_part<0>().shift);
+}
 void BM_gear_thesis(benchmark::State& state) {
   shift_decision(state, vehicles::thesis_shift_for(vehicles::box::manual5, passat_map().torque_Nm.maxCoeff()));
 }

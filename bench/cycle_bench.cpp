@@ -99,7 +99,7 @@ void check_virtual(const run_result& r, const run_result& v) {
 void register_baselines(const std::vector<std::shared_ptr<drive_cycle>>& cycles) {
   auto composed = std::make_shared<const vehicles::default_conventional<manual_gearbox_5>>(bench::default_passat());
   auto hand = std::make_shared<const bench::hand_written_passat>(*composed);
-  auto virt = std::make_shared<const bench::virtual_passat>(*composed);
+  auto virt = std::make_shared<const bench::virtual_passat_type>(bench::make_virtual_passat(*composed));
   for (const auto& c : cycles) {
     const run_result r = simulate(*composed, *c);
     check_hand_written(r, hand->run(*c));

@@ -13,7 +13,6 @@
 namespace {
 
 using namespace hevsim;
-using passat = vehicles::default_conventional<manual_gearbox_5>;
 
 struct grid {
   std::vector<vehicle_body> bodies;
@@ -40,7 +39,7 @@ const grid& the_grid() {
 void BM_Sweep_PassatGrid(benchmark::State& state) {
   const grid& g = the_grid();
   const map_engine<linear_interp> engine(g.map, {800.0 * units::rpm});
-  passat::params base{"vw_passat_1996", {}, 500.0, {}, {}, {}};
+  conventional_vehicle_params<hysteresis_shift> base{"vw_passat_1996", {}, 500.0, {}, {}};
   base.shift.overspeed_rpm = units::to_rpm(g.map.speed_rad_s[g.map.speed_rad_s.size() - 1]);
   sweep_options opt;
   opt.threads = static_cast<unsigned>(state.range(0));
@@ -48,9 +47,9 @@ void BM_Sweep_PassatGrid(benchmark::State& state) {
     const sweep_results r = sweep(
         g.bodies, g.cycles,
         [&](const vehicle_body& b) {
-          passat::params p = base;
+          auto p = base;
           p.body = b;
-          return passat(p, engine, thesis_manual_gearbox());
+          return make_conventional_vehicle(p, engine, thesis_manual_gearbox());
         },
         opt);
     benchmark::DoNotOptimize(r.runs.back().fuel_J);

@@ -5,6 +5,7 @@
 // vehicle and variant without naming the types.
 #include <string>
 
+#include "vehicles/composed_hybrids.hpp"
 #include "vehicles/saturn_transmissions.hpp"
 #include "vehicles/thesis_conventional.hpp"
 #include "vehicles/toyota_prius_1997.hpp"
@@ -22,11 +23,10 @@ inline vehicles::default_conventional<manual_gearbox_5> default_passat() {
   const engine_map_data data = scale_displacement(
       io::load_engine_map(report::data(std::string("maps/") + spec.engine_map)), spec.displacement_L);
   const double tmax = data.torque_Nm.maxCoeff();
-  using D = vehicles::default_conventional<manual_gearbox_5>;
-  D::params p{spec.id, spec.body, 500.0, {}, {}, {}};
+  conventional_vehicle_params<hysteresis_shift> p{spec.id, spec.body, 500.0, {}, {}};
   p.shift.overspeed_rpm = units::to_rpm(data.speed_rad_s[data.speed_rad_s.size() - 1]);
-  return D(p, map_engine<linear_interp>(data, {800.0 * units::rpm}),
-           thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8));
+  return make_conventional_vehicle(p, map_engine<linear_interp>(data, {800.0 * units::rpm}),
+                                   thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8));
 }
 
 /// The six conventional vehicles, thesis and default variants (as
@@ -41,12 +41,11 @@ void for_each_conventional(F&& f) {
     auto build = [&](auto gearbox) {
       using G = decltype(gearbox);
       using T = vehicles::thesis_conventional<G>;
-      using D = vehicles::default_conventional<G>;
       typename T::params tp{spec.id, spec.body, 500.0, vehicles::thesis_shift_for(spec.gearbox, tmax), {}, {}};
-      typename D::params dp{spec.id, spec.body, 500.0, {}, {}, {}};
+      conventional_vehicle_params<hysteresis_shift> dp{spec.id, spec.body, 500.0, {}, {}};
       dp.shift.overspeed_rpm = units::to_rpm(data.speed_rad_s[data.speed_rad_s.size() - 1]);
       f(std::string(spec.id) + "/thesis", T(tp, map_engine<nearest_cell>(data, {idle}), gearbox));
-      f(std::string(spec.id) + "/default", D(dp, map_engine<linear_interp>(data, {idle}), gearbox));
+      f(std::string(spec.id) + "/default", make_conventional_vehicle(dp, map_engine<linear_interp>(data, {idle}), gearbox));
     };
     if (spec.gearbox == vehicles::box::manual5) build(thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8));
     else build(thesis_automatic_gearbox());
@@ -65,10 +64,11 @@ void for_each_cvt(F&& f) {
   thesis_cvt_ratio thesis_ratio;
   thesis_ratio.torque_ref_Nm = data.torque_Nm.maxCoeff();
   using cvt_t = conventional<map_engine<nearest_cell>, pushbelt_cvt, thesis_cvt_ratio, thesis_conventional_rules>;
-  using cvt_d = conventional<map_engine<linear_interp>, pushbelt_cvt, best_efficiency_ratio, physical_conventional_rules>;
   f("saturn_sl_1996_cvt/thesis", cvt_t({spec.id, spec.body, 500.0, thesis_ratio, {}, {}}, thesis_engine, cvt));
   f("saturn_sl_1996_cvt/default",
-    cvt_d({spec.id, spec.body, 500.0, best_efficiency_ratio(engine), {}, {}}, engine, cvt));
+    make_conventional_vehicle(
+        conventional_vehicle_params<best_efficiency_ratio>{spec.id, spec.body, 500.0, best_efficiency_ratio(engine), {}},
+        engine, cvt));
 }
 
 /// The 1997 FutureCar, series hybrid: thesis, default and Hawker-pack variants.
@@ -88,17 +88,13 @@ void for_each_series(F&& f) {
   const least_power_gear gears{series_common{}.motor_ratio};
   using thesis_car =
       vehicles::futurecar97<map_engine<nearest_cell>, thesis_battery, thesis_shift, thermostat, thesis_series_rules>;
-  using default_car = vehicles::futurecar97<map_engine<linear_interp>, thesis_battery, least_power_gear, thermostat,
-                                            physical_series_rules>;
-  using hawker_car =
-      vehicles::futurecar97<map_engine<linear_interp>, rint_battery, least_power_gear, thermostat, physical_series_rules>;
   const std::string id = "wvu_futurecar_1997";
   f(id + "/thesis", thesis_car({id, body, 500.0, {}, shift, {}, {}, {}},
                                map_engine<nearest_cell>(engine_data, {idle}), motor, pack, gearbox));
-  f(id + "/default", default_car({id, body, 500.0, {}, gears, {}, {}, {}},
-                                 map_engine<linear_interp>(engine_data, {idle}), motor, pack, gearbox));
-  f(id + "/default_hawker", hawker_car({id, body, 500.0, {}, gears, {}, {}, {}},
-                                       map_engine<linear_interp>(engine_data, {idle}), motor, hawker, gearbox));
+  const series_hybrid_params<least_power_gear> dp{id, body, 500.0, {}, gears, {}, {}};
+  f(id + "/default", make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, pack, gearbox));
+  f(id + "/default_hawker",
+    make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, hawker, gearbox));
 }
 
 /// The 1998 FutureCar, parallel hybrid: thesis, default and Hawker-pack variants.
@@ -108,19 +104,14 @@ void for_each_parallel(F&& f) {
   const double idle = 800.0 * units::rpm;
   using thesis_car = parallel<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift,
                               semi_load_following, thesis_parallel_rules>;
-  using default_car = parallel<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, hysteresis_shift,
-                               semi_load_following, physical_parallel_rules>;
-  using hawker_car = parallel<map_engine<linear_interp>, rint_battery, manual_gearbox_5, hysteresis_shift,
-                              semi_load_following, physical_parallel_rules>;
   const std::string id = "wvu_futurecar_1998";
   f(id + "/thesis", thesis_car({id, parts.body, 500.0, {}, parts.thesis_gears, {}, {}, {}},
                                map_engine<nearest_cell>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox));
-  f(id + "/default", default_car({id, parts.body, 500.0, {}, parts.default_gears, {}, {}, {}},
-                                 map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.pack,
-                                 parts.gearbox));
-  f(id + "/default_hawker", hawker_car({id, parts.body, 500.0, {}, parts.default_gears, {}, {}, {}},
-                                       map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.hawker,
-                                       parts.gearbox));
+  const parallel_hybrid_params<hysteresis_shift> dp{id, parts.body, 500.0, {}, parts.default_gears, {}, {}};
+  f(id + "/default", make_parallel_hybrid(dp, map_engine<linear_interp>(parts.engine, {idle}), parts.motor,
+                                          parts.pack, parts.gearbox));
+  f(id + "/default_hawker", make_parallel_hybrid(dp, map_engine<linear_interp>(parts.engine, {idle}), parts.motor,
+                                                 parts.hawker, parts.gearbox));
 }
 
 /// The 1997 Prius, power split: the thesis configuration and the measured parts.
@@ -167,10 +158,16 @@ void for_each_power_split(F&& f) {
   common.mg1_max_speed_rad_s = 5500.0 * units::rpm;
   best_line_split control;
   control.line = best_efficiency_line(engine);
-  using car =
-      power_split<map_engine<linear_interp>, map_motor, rint_battery, best_line_split, physical_power_split_rules>;
   f("toyota_prius_1997_measured/default",
-    car({"toyota_prius_1997_measured", body, 700.0, common, control, {}, {}}, engine, mg1, mg2, pack));
+    make_power_split_hybrid(power_split_hybrid_params<>{"toyota_prius_1997_measured", body, 700.0, common, control, {}},
+                            engine, mg1, mg2, pack));
+}
+
+/// The architectures that exist only as compositions of parts.
+template <class F>
+void for_each_composed(F&& f) {
+  f("p2_hybrid_example/default", vehicles::make_p2_hybrid());
+  f("two_motor_hybrid_example/default", vehicles::make_two_motor_hybrid());
 }
 
 /// Every example vehicle and variant above.
@@ -181,6 +178,7 @@ void for_each_vehicle(F&& f) {
   for_each_series(f);
   for_each_parallel(f);
   for_each_power_split(f);
+  for_each_composed(f);
 }
 
 }  // namespace bench

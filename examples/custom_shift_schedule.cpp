@@ -36,12 +36,13 @@ int main(int argc, char** argv) {
     const engine_map_data map = io::load_engine_map(report::data(std::string("maps/") + spec.engine_map));
     const map_engine<linear_interp> engine(map, {800.0 * units::rpm});
 
-    using hysteresis = conventional<map_engine<linear_interp>, manual_gearbox_5, hysteresis_shift,
-                                    physical_conventional_rules>;
-    using by_speed = conventional<map_engine<linear_interp>, manual_gearbox_5, speed_schedule,
-                                  physical_conventional_rules>;
-    const hysteresis a({"saturn_sl_1996", spec.body, 500.0, {}, {}, {}}, engine, thesis_manual_gearbox());
-    const by_speed b({"saturn_sl_1996_speed_schedule", spec.body, 500.0, {}, {}, {}}, engine, thesis_manual_gearbox());
+    // The same composition of parts with two shift policies.
+    const auto a = make_conventional_vehicle(
+        conventional_vehicle_params<hysteresis_shift>{"saturn_sl_1996", spec.body, 500.0, {}, {}}, engine,
+        thesis_manual_gearbox());
+    const auto b = make_conventional_vehicle(
+        conventional_vehicle_params<speed_schedule>{"saturn_sl_1996_speed_schedule", spec.body, 500.0, {}, {}}, engine,
+        thesis_manual_gearbox());
 
     report::vehicle_report out{"saturn_sl_1996", "Saturn SL: hysteresis vs fixed-speed shift schedule", "mpge",
                                {{"ftp75", "FUDS (FTP + soak)", 28.0, 31.4}, {"hwfet", "HWFET", 37.0, 37.9}}};

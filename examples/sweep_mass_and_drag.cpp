@@ -170,8 +170,7 @@ int main(int argc, char** argv) {
     const map_engine<linear_interp> engine(map, {800.0 * units::rpm});
     const double tmax = map.torque_Nm.maxCoeff();
     const manual_gearbox_5 gearbox = thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8);
-    using car = vehicles::default_conventional<manual_gearbox_5>;
-    car::params base{spec.id, spec.body, 500.0, {}, {}, {}};
+    conventional_vehicle_params<hysteresis_shift> base{spec.id, spec.body, 500.0, {}, {}};
     base.shift.overspeed_rpm = units::to_rpm(map.speed_rad_s[map.speed_rad_s.size() - 1]);
 
     std::vector<body_variant> grid;
@@ -185,10 +184,10 @@ int main(int argc, char** argv) {
     const sweep_results res = sweep(
         grid, cycles,
         [&](const body_variant& v) {
-          car::params p = base;
+          auto p = base;
           p.body.mass_kg = v.mass_kg;
           p.body.drag_coefficient = v.drag_coefficient;
-          return car(p, engine, gearbox);
+          return make_conventional_vehicle(p, engine, gearbox);
         },
         opt);
 

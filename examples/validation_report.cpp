@@ -12,6 +12,7 @@
 #include "common/label_report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 #include "vehicles/saturn_transmissions.hpp"
+#include "vehicles/composed_hybrids.hpp"
 #include "vehicles/toyota_prius_1997.hpp"
 #include "vehicles/wvu_futurecar_1997.hpp"
 #include "vehicles/wvu_futurecar_1998.hpp"
@@ -152,6 +153,17 @@ that range binds, and where the map is left, are counted).
 
 )";
 
+const char* composed_note = R"(Vehicles the thesis did not have, each one `using` declaration of parts
+(`include/hevsim/parts/`, `docs/design.md` "Composing parts"), on the FTP (with
+its hot soak), HWFET and US06, uncorrected and SoC-corrected (two runs
+interpolated to ΔSoC = 0). No published value is compared: these rows show
+that the architectures run, close their balances and stay in their SoC
+windows. The P2 and two-motor cars are illustrative mid-size sedans built from the maps in
+`data/` (see `examples/vehicles/composed_hybrids.hpp`). The two-motor car's 1.7 kWh NiMH pack and 76 kW engine cannot carry the US06's
+peaks: those seconds are counted (pack-limited, trace missed).
+
+)";
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -192,6 +204,9 @@ int main(int argc, char** argv) {
     all.push_back(vehicles::run_prius_1997_measured());
     const std::size_t n_hybrid_end = all.size();
     all.push_back(vehicles::run_saturn_transmissions());
+    const std::size_t n_composed = all.size();
+    all.push_back(vehicles::run_p2_hybrid());
+    all.push_back(vehicles::run_two_motor_hybrid());
 
     std::ostringstream md;
     md << preamble;
@@ -204,7 +219,9 @@ int main(int argc, char** argv) {
       if (k == n_conventional + 2) md << "## Parallel hybrid (thesis §4.3)\n\n" << futurecar98_note;
       if (k == n_hybrid_end) md << "## Transmissions: manual, automatic and push-belt CVT (thesis §4.4)\n\n" << cvt_note;
       if (k == n_prius) md << "## Power split: the 1997 Toyota Prius (thesis §4.4)\n\n" << prius_note;
+      if (k == n_composed) md << "## Architectures composed from parts\n\n" << composed_note;
       if (k < n_conventional) report::print_table(md, v);
+      else if (k >= n_composed) report::print_table(md, v, vehicles::composed_columns);
       else if (k >= n_hybrid_end) report::print_table(md, v, vehicles::saturn_transmission_columns);
       else if (k == n_prius) report::print_table(md, v, vehicles::prius_columns);
       else if (k == n_prius + 1) report::print_table(md, v, vehicles::prius_measured_columns);

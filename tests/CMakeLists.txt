@@ -44,3 +44,54 @@ add_test(NAME install.find_package
     -D "CONFIG=$<CONFIG>"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake")
 set_tests_properties(install.find_package PROPERTIES TIMEOUT 600)
+
+# ---------------------------------------------------------------------------
+# Compile-fail tests (tests/compile_fail/): each <case>_ko.cpp misuses the parts API
+# and must fail to compile with the diagnostic that names the problem (the regular
+# expression below, matched against the compiler's output); its twin <case>_ok.cpp,
+# the same code done right, must compile. Run by the compiler the build uses
+# (g++, and clang++ in scripts/sanitize), -fsyntax-only: no build step.
+# ---------------------------------------------------------------------------
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  separate_arguments(hevsim_cf_user_flags NATIVE_COMMAND "${CMAKE_CXX_FLAGS}")
+  set(hevsim_cf_dir "${CMAKE_CURRENT_SOURCE_DIR}/compile_fail")
+  # hevsim_compile_fail(<case> <regex>): tests compile_fail.<case> and compile_ok.<case>.
+  function(hevsim_compile_fail case regex)
+    foreach(kind IN ITEMS ko ok)
+      if(kind STREQUAL "ko")
+        set(test "compile_fail.${case}")
+        set(expect FAIL)
+        set(flags ${CMAKE_CXX20_STANDARD_COMPILE_OPTION} ${hevsim_cf_user_flags})
+      else()
+        set(test "compile_ok.${case}")
+        set(expect OK)
+        # The twin that compiles does so cleanly, as the project's own code must.
+        set(flags ${CMAKE_CXX20_STANDARD_COMPILE_OPTION} ${hevsim_cf_user_flags}
+          "$<TARGET_PROPERTY:hevsim_warnings,INTERFACE_COMPILE_OPTIONS>")
+      endif()
+      add_test(NAME "${test}"
+        COMMAND "${CMAKE_COMMAND}"
+          -D "CXX=${CMAKE_CXX_COMPILER}"
+          -D "SOURCE=${hevsim_cf_dir}/${case}_${kind}.cpp"
+          -D "EXPECT=${expect}"
+          -D "PROJECT_INCLUDE=${PROJECT_SOURCE_DIR}/include"
+          -D "INCLUDES=$<TARGET_PROPERTY:hevsim,INTERFACE_INCLUDE_DIRECTORIES>"
+          -D "IMPLICIT_INCLUDES=${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES}"
+          -D "DEFINITIONS=$<TARGET_PROPERTY:hevsim,INTERFACE_COMPILE_DEFINITIONS>"
+          -D "FLAGS=${flags}"
+          -P "${hevsim_cf_dir}/compile_check.cmake")
+      set_tests_properties("${test}" PROPERTIES LABELS compile TIMEOUT 300)
+      if(kind STREQUAL "ko")
+        # Passes only on this output, whatever the exit code; compile_check.cmake never
+        # prints it, so it must come from the compiler. "static_assert failed" (clang <= 15)
+        # or "static assertion failed" (g++, clang >= 16), then the assertion's text.
+        set_tests_properties("${test}" PROPERTIES
+          PASS_REGULAR_EXPRESSION "static.assert(ion)? failed.*${regex}")
+      endif()
+    endforeach()
+  endfunction()
+
+  hevsim_compile_fail(part_missing_member "every part of the chain must be a ShaftPart")
+  hevsim_compile_fail(ports_do_not_connect "every bus part must be a BusLoad")
+  hevsim_compile_fail(controller_wrong_shape "the controller must model EnergyManager")
+endif()

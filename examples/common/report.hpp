@@ -176,6 +176,18 @@ inline void print_limits(std::ostream& os, const vehicle_report& v) {
     os << " " << res << " |\n";
   }
   os << "\n";
+  // Lines and counters the parts declare for themselves.
+  if (std::any_of(v.runs.begin(), v.runs.end(), [](const auto& r) { return !r.parts.accounts.empty(); })) {
+    os << "Parts' own lines (MJ) and counters (steps):\n\n| cycle | variant | lines | counters |\n|---|---|---|---|\n";
+    for (const auto& r : v.runs) {
+      os << "| " << r.cycle << " | " << r.variant << " |";
+      for (const auto& a : r.parts.accounts) os << " " << a.name << " " << fmt(a.J / 1e6, 3) << ";";
+      os << " |";
+      for (const auto& c : r.parts.counters) os << " " << c.name << " " << c.counter.steps << ";";
+      os << " |\n";
+    }
+    os << "\n";
+  }
 }
 
 /// Where --trace writes per-step CSV files (empty: no traces).
@@ -298,6 +310,11 @@ inline nlohmann::json to_json(const hevsim::run_result& r, const hevsim::summary
   hevsim::detail::for_each_member(r.counters, [&](const char* n, const hevsim::limit_counter& c) {
     j["limits"][n] = {{"steps", c.steps}, {"seconds", c.seconds}, {"worst", c.worst}, {"energy_J", c.energy_J}};
   });
+  // Lines and counters that parts declare for themselves (composed powertrains).
+  for (const auto& a : r.parts.accounts) j["part_ledger_J"][a.name] = a.J;
+  for (const auto& c : r.parts.counters)
+    j["part_limits"][c.name] = {{"steps", c.counter.steps}, {"seconds", c.counter.seconds},
+                                {"worst", c.counter.worst}, {"energy_J", c.counter.energy_J}};
   if (ranges)
     for (const auto& rg : ranges->ranges) j["operating_range"][rg.name] = {rg.min, rg.max};
   return j;
@@ -319,7 +336,7 @@ inline bool check(const vehicle_report& v, std::ostream& err) {
   }
   for (const auto& r : v.runs) {
     const bool finite = std::isfinite(r.fuel_J) && std::isfinite(r.distance_m) &&
-                        (std::isfinite(r.mpge()) || r.fuel_J == 0.0) && std::isfinite(r.ledger.residual());
+                        (std::isfinite(r.mpge()) || r.fuel_J == 0.0) && std::isfinite(r.residual());
     if (!finite || !(r.balance_residual() < 1e-9) || !(r.distance_m > 0.0)) {
       err << v.id << " " << r.cycle << " " << r.variant << ": finite=" << finite
           << " balance residual=" << r.balance_residual() << "\n";

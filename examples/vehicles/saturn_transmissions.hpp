@@ -35,27 +35,27 @@ inline report::vehicle_report run_saturn_transmissions() {
     for (const auto& c : cycles) report::run_into(out, pt, c, variant);
   };
   using manual_t = conventional<map_engine<nearest_cell>, manual_gearbox_5, thesis_shift, thesis_conventional_rules>;
-  using manual_d = conventional<map_engine<linear_interp>, manual_gearbox_5, hysteresis_shift, physical_conventional_rules>;
   using auto_t = conventional<map_engine<nearest_cell>, automatic_gearbox_4, thesis_shift, thesis_conventional_rules>;
-  using auto_d =
-      conventional<map_engine<linear_interp>, automatic_gearbox_4, hysteresis_shift, physical_conventional_rules>;
   using cvt_t = conventional<map_engine<nearest_cell>, pushbelt_cvt, thesis_cvt_ratio, thesis_conventional_rules>;
-  using cvt_d = conventional<map_engine<linear_interp>, pushbelt_cvt, best_efficiency_ratio, physical_conventional_rules>;
 
   run(manual_t({spec.id, spec.body, 500.0, thesis_shift_for(box::manual5, torque_ref), {}, {}}, thesis_engine,
                thesis_manual_gearbox()),
       "thesis manual");
-  run(manual_d({spec.id, spec.body, 500.0, gears, {}, {}}, engine, thesis_manual_gearbox()), "default manual");
+  const conventional_vehicle_params<hysteresis_shift> dp{spec.id, spec.body, 500.0, gears, {}};
+  run(make_conventional_vehicle(dp, engine, thesis_manual_gearbox()), "default manual");
   run(auto_t({spec.id, spec.body, 500.0, thesis_shift_for(box::automatic4, torque_ref), {}, {}}, thesis_engine,
              thesis_automatic_gearbox()),
       "thesis automatic");
-  run(auto_d({spec.id, spec.body, 500.0, gears, {}, {}}, engine, thesis_automatic_gearbox()), "default automatic");
+  run(make_conventional_vehicle(dp, engine, thesis_automatic_gearbox()), "default automatic");
 
   const pushbelt_cvt cvt(io::load_cvt_map(report::data("maps/advisor_tx_cvt50_subaru_justy_ecvt.json")), {});
   thesis_cvt_ratio thesis_ratio;
   thesis_ratio.torque_ref_Nm = torque_ref;
   run(cvt_t({spec.id, spec.body, 500.0, thesis_ratio, {}, {}}, thesis_engine, cvt), "thesis CVT");
-  run(cvt_d({spec.id, spec.body, 500.0, best_efficiency_ratio(engine), {}, {}}, engine, cvt), "default CVT");
+  run(make_conventional_vehicle(
+          conventional_vehicle_params<best_efficiency_ratio>{spec.id, spec.body, 500.0, best_efficiency_ratio(engine), {}},
+          engine, cvt),
+      "default CVT");
   return out;
 }
 

@@ -31,7 +31,7 @@ template <class G>
 using thesis_conventional = conventional<map_engine<nearest_cell>, G, thesis_shift, thesis_conventional_rules>;
 // Default types: bilinear map, hysteresis shift, physical bookkeeping.
 template <class G>
-using default_conventional = conventional<map_engine<linear_interp>, G, hysteresis_shift, physical_conventional_rules>;
+using default_conventional = conventional_vehicle<map_engine<linear_interp>, G, hysteresis_shift>;
 
 inline vehicle_body thesis_body(double mass, double cd, double area, double mu) {
   vehicle_body b;
@@ -115,10 +115,10 @@ inline report::vehicle_report run_conventional(const conventional_spec& spec, co
     using T = thesis_conventional<G>;
     using D = default_conventional<G>;
     typename T::params tp{spec.id, spec.body, 500.0, thesis_shift_for(spec.gearbox, data.torque_Nm.maxCoeff()), {}, {}};
-    typename D::params dp{spec.id, spec.body, 500.0, {}, {}, {}};
+    conventional_vehicle_params<hysteresis_shift> dp{spec.id, spec.body, 500.0, {}, {}};
     dp.shift.overspeed_rpm = top_rpm;
     const T thesis(tp, map_engine<nearest_cell>(data, {idle}), gearbox);
-    const D dflt(dp, map_engine<linear_interp>(data, {idle}), gearbox);
+    const D dflt = make_conventional_vehicle(dp, map_engine<linear_interp>(data, {idle}), gearbox);
     run_all(thesis, cycles, out);
     run_all(dflt, cycles, out);
   };

@@ -83,9 +83,8 @@ inline report::vehicle_report run_prius_1997_measured() {
   common.mg1_max_speed_rad_s = 5500.0 * units::rpm;
   best_line_split control;
   control.line = best_efficiency_line(engine);
-  using car = power_split<map_engine<linear_interp>, map_motor, rint_battery, best_line_split,
-                          physical_power_split_rules>;
-  const car d({out.id, body, 700.0, common, control, {}, {}}, engine, mg1, mg2, pack);
+  const auto d = make_power_split_hybrid(power_split_hybrid_params<>{out.id, body, 700.0, common, control, {}}, engine,
+                                         mg1, mg2, pack);
   report::run_hybrid_variant(out, d, prius_cycles(), "default", 0.50, 0.70);
   return out;
 }
@@ -118,8 +117,11 @@ inline void print_prius_ranges(std::ostream& os, const report::vehicle_report& v
       return hevsim::summary_recorder::range{};
     };
     const double rpm = 1.0 / units::rpm;
-    const auto e = rg("engine_rad_s"), et = rg("engine_Nm"), g = rg("mg1_rad_s"), gt = rg("mg1_Nm"),
-               m = rg("mg2_rad_s"), mt = rg("mg2_Nm");
+    // A composition names its signals by part ("split.engine_rad_s"); the thesis variant does not.
+    const bool composed = !rg("split.engine_rad_s").name.empty();
+    auto sig = [&](const std::string& n) { return rg((composed ? "split." + n : n).c_str()); };
+    const auto e = sig("engine_rad_s"), et = sig("engine_Nm"), g = sig("mg1_rad_s"), gt = sig("mg1_Nm"),
+               m = sig("mg2_rad_s"), mt = sig("mg2_Nm");
     const auto& c = r.counters;
     os << "| " << r.cycle << " | " << r.variant << " | " << report::fmt(e.max * rpm, 0) << " | "
        << report::fmt(et.max, 1) << " | " << report::fmt(g.min * rpm, 0) << " … " << report::fmt(g.max * rpm, 0)

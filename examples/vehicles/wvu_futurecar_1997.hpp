@@ -48,20 +48,15 @@ inline report::vehicle_report run_futurecar_1997() {
 
   const least_power_gear gears{series_common{}.motor_ratio};
   using thesis_car = futurecar97<map_engine<nearest_cell>, thesis_battery, thesis_shift, thermostat, thesis_series_rules>;
-  using default_car =
-      futurecar97<map_engine<linear_interp>, thesis_battery, least_power_gear, thermostat, physical_series_rules>;
-  using hawker_car =
-      futurecar97<map_engine<linear_interp>, rint_battery, least_power_gear, thermostat, physical_series_rules>;
   typename thesis_car::params tp{out.id, body, 500.0, {}, shift, {}, {}, {}};
-  typename default_car::params dp{out.id, body, 500.0, {}, gears, {}, {}, {}};
-  typename hawker_car::params hp{out.id, body, 500.0, {}, gears, {}, {}, {}};
+  const series_hybrid_params<least_power_gear> dp{out.id, body, 500.0, {}, gears, {}, {}};
   // Linear correction from the thesis's start (80 %) and from just below the
   // engine-on threshold (58 %), so that one run ends charged, one depleted.
   report::run_hybrid_variant(out, thesis_car(tp, map_engine<nearest_cell>(engine_data, {idle}), motor, pack, gearbox),
                              cycles, "thesis", 0.80, 0.58);
-  report::run_hybrid_variant(out, default_car(dp, map_engine<linear_interp>(engine_data, {idle}), motor, pack, gearbox),
+  report::run_hybrid_variant(out, make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, pack, gearbox),
                              cycles, "default", 0.80, 0.58);
-  report::run_hybrid_variant(out, hawker_car(hp, map_engine<linear_interp>(engine_data, {idle}), motor, hawker, gearbox),
+  report::run_hybrid_variant(out, make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, hawker, gearbox),
                              cycles, "default Hawker", 0.80, 0.58);
   return out;
 }
@@ -80,12 +75,12 @@ inline report::vehicle_report run_futurecar_1997_ev() {
   const auto gearbox = thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8);
   const thesis_shift shift = thesis_shift_for(box::manual5, tmax);
   using thesis_ev = battery_electric<thesis_battery, manual_gearbox_5, thesis_shift, thesis_series_rules>;
-  using default_ev = battery_electric<thesis_battery, manual_gearbox_5, least_power_gear, physical_series_rules>;
   series_common common;
   common.initial_soc = 1.0;  // EV runs start full
   const thesis_ev t({out.id, body, 500.0, common, shift, {}, {}, {}}, no_engine{}, motor, pack, gearbox);
-  const default_ev d({out.id, body, 500.0, common, least_power_gear{common.motor_ratio}, {}, {}, {}}, no_engine{},
-                     motor, pack, gearbox);
+  const auto d = make_electric_vehicle(electric_vehicle_params<least_power_gear>{out.id, body, 500.0, common.motor_ratio, common.regen_limit_W, 1.0,
+                                        least_power_gear{common.motor_ratio}},
+                                       motor, pack, gearbox);
   for (const auto& c : {report::ftp_with_soak(), report::cycle("hwfet"), report::cycle("us06")}) {
     report::run_into(out, t, c, "thesis EV");
     report::run_into(out, d, c, "default EV");

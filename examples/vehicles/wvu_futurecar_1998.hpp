@@ -59,16 +59,13 @@ inline report::vehicle_report run_futurecar_1998() {
 
   using thesis_car = parallel<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift,
                               semi_load_following, thesis_parallel_rules>;
-  using default_car = parallel<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, hysteresis_shift,
-                               semi_load_following, physical_parallel_rules>;
-  using hawker_car = parallel<map_engine<linear_interp>, rint_battery, manual_gearbox_5, hysteresis_shift,
-                              semi_load_following, physical_parallel_rules>;
   const thesis_car t({out.id, parts.body, 500.0, {}, parts.thesis_gears, {}, {}, {}},
                      map_engine<nearest_cell>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox);
-  const default_car d({out.id, parts.body, 500.0, {}, parts.default_gears, {}, {}, {}},
-                      map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox);
-  const hawker_car h({out.id, parts.body, 500.0, {}, parts.default_gears, {}, {}, {}},
-                     map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.hawker, parts.gearbox);
+  const parallel_hybrid_params<hysteresis_shift> dp{out.id, parts.body, 500.0, {}, parts.default_gears, {}, {}};
+  const auto d = make_parallel_hybrid(dp, map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.pack,
+                                      parts.gearbox);
+  const auto h = make_parallel_hybrid(dp, map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.hawker,
+                                      parts.gearbox);
   // Linear correction from the thesis's start (70 %) and from 85 %, where the
   // thermostat keeps the engine off until 60 %: one run ends charged, one depleted.
   report::run_hybrid_variant(out, t, cycles, "thesis", 0.70, 0.85);
@@ -91,12 +88,12 @@ inline report::vehicle_report run_futurecar_1998_ev() {
   common.initial_soc = 1.0;
   using thesis_ev = parallel<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift,
                              parallel_engine_never_on, thesis_parallel_rules>;
-  using default_ev = parallel<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, hysteresis_shift,
-                              parallel_engine_never_on, physical_parallel_rules>;
   const thesis_ev t({out.id, parts.body, 500.0, common, parts.thesis_gears, {}, {}, {}},
                     map_engine<nearest_cell>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox);
-  const default_ev d({out.id, parts.body, 500.0, common, parts.default_gears, {}, {}, {}},
-                     map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox);
+  const auto d = make_parallel_hybrid(
+      parallel_hybrid_params<hysteresis_shift, parallel_engine_never_on>{out.id, parts.body, 500.0, common,
+                                                                          parts.default_gears, {}, {}},
+      map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox);
   for (const auto& c : {report::ftp_with_soak(), report::cycle("hwfet"), report::cycle("us06")}) {
     report::run_into(out, t, c, "thesis EV");
     report::run_into(out, d, c, "default EV");

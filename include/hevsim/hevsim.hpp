@@ -4,10 +4,12 @@
 #include <hevsim/version.hpp>
 
 #include <hevsim/core/cycle.hpp>
+#include <hevsim/core/counter.hpp>
 #include <hevsim/core/cycle_stats.hpp>
 #include <hevsim/core/limit_policy.hpp>
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/ledger.hpp>
+#include <hevsim/core/part_ledger.hpp>
 #include <hevsim/core/recorder.hpp>
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/road_load.hpp>
@@ -32,6 +34,20 @@
 #include <hevsim/control/load_following.hpp>
 #include <hevsim/control/shift.hpp>
 #include <hevsim/control/thermostat.hpp>
+
+#include <hevsim/parts/bus.hpp>
+#include <hevsim/parts/composed.hpp>
+#include <hevsim/parts/control.hpp>
+#include <hevsim/parts/coupler_drive.hpp>
+#include <hevsim/parts/electric_machine.hpp>
+#include <hevsim/parts/engine_drive.hpp>
+#include <hevsim/parts/genset.hpp>
+#include <hevsim/parts/p2_drive.hpp>
+#include <hevsim/parts/part.hpp>
+#include <hevsim/parts/planetary_drive.hpp>
+#include <hevsim/parts/transmission.hpp>
+#include <hevsim/parts/two_motor_drive.hpp>
+#include <hevsim/parts/wheels.hpp>
 
 #include <hevsim/powertrains/conventional.hpp>
 #include <hevsim/powertrains/electric.hpp>

@@ -5,8 +5,10 @@
 #   levels  contour levels, comma-separated (a string)
 #   png, ttl, yl     output file, title, torque-axis label
 #   pts1, lab1, pts2, lab2  run-trace CSVs and their keys ("" for none)
-#   xcol, ycol, oncol   trace columns: speed (rad/s), torque, and the column
-#                       that must be > 0 for a step to be drawn
+#   xcol, ycol, oncol   trace columns of pts2: speed (rad/s), torque, and the
+#                       column that must be > 0 for a step to be drawn
+#   x1col, y1col, on1col  the same for pts1 (the default variants are
+#                       compositions of parts: their columns are "<part>.<signal>")
 # The CSV inputs are read into whitespace datablocks first, because the
 # contour table gnuplot writes is whitespace-separated and one plot command
 # reads every input with the same separator.
@@ -26,7 +28,7 @@ unset table
 undefine $p1 $p2
 if (strlen(pts1) > 0) {
   set table $p1
-  plot pts1 using (column(xcol) * 30 / pi):(column(oncol) > 0 && (has_min || column(ycol) > 0) ? column(ycol) : NaN) with table
+  plot pts1 using (column(x1col) * 30 / pi):(column(on1col) > 0 && (has_min || column(y1col) > 0) ? column(y1col) : NaN) with table
   unset table
 }
 if (strlen(pts2) > 0) {

@@ -56,26 +56,33 @@ load here."contour.gp"
 has_min = 0
 yl = "engine torque (N·m)"
 xcol = "engine_rad_s"; ycol = "engine_Nm"; oncol = "fuel_W"
+x1col = "engine.speed_rad_s"; y1col = "engine.torque_Nm"; on1col = "engine.fuel_W"
 lab1 = "hevsim default"; lab2 = "hevsim thesis"
 ops(tag, num, vehicle, ttl) = sprintf('grid = d("engine_%s.grid"); bound = d("engine_%s_wot.csv"); levels = engine_levels; pts1 = d("%s_hwfet_default.csv"); pts2 = d("%s_hwfet_thesis.csv"); png = o("fig_%s.png"); ttl = "%s"; load here."contour.gp"', tag, tag, vehicle, vehicle, num, ttl)
 eval ops("ci_1p9", "4_1_1_passat_hwfet_engine", "vw_passat_1996", "1996 VW Passat TDI, HWFET: engine operating points")
 eval ops("si_3p4", "4_1_2_lumina_hwfet_engine", "chevrolet_lumina_1996", "1996 Chevrolet Lumina 3.4 L, HWFET: engine operating points")
+x1col = "genset.engine_rad_s"; y1col = "genset.engine_Nm"; on1col = "genset.fuel_W"
 eval ops("si_1p6", "4_2_2_futurecar97_hwfet_engine", "wvu_futurecar_1997", "1997 WVU FutureCar (series), HWFET: engine operating points")
 xcol = "shaft_rad_s"  # the parallel car's engine turns with the clutch shaft
+x1col = "coupler.shaft_rad_s"; y1col = "coupler.engine_Nm"; on1col = "coupler.fuel_W"
 eval ops("si_1p6", "4_3_2_futurecar98_hwfet_engine", "wvu_futurecar_1998", "1998 WVU FutureCar (parallel), HWFET: engine operating points")
 xcol = "engine_rad_s"
+x1col = xcol; y1col = ycol; on1col = oncol
 grid = d("engine_si_1p5.grid"); bound = d("engine_si_1p5_wot.csv"); levels = engine_levels
 pts1 = d("toyota_prius_1997_hwfet_thesis.csv"); lab1 = "hevsim thesis"; pts2 = ""
+x1col = xcol; y1col = ycol; on1col = oncol
 png = o("fig_4_4_1_prius_hwfet_engine.png"); ttl = "Toyota Prius, thesis configuration (Saturn map at 1.5 L), HWFET: engine operating points"
 load here."contour.gp"
 grid = d("engine_prius_1p5.grid"); bound = d("engine_prius_1p5_wot.csv")
 pts1 = d("toyota_prius_1997_measured_hwfet_default.csv"); lab1 = "hevsim default"
+x1col = "split.engine_rad_s"; y1col = "split.engine_Nm"; on1col = "split.fuel_W"
 png = o("fig_4_4_1b_prius_measured_hwfet_engine.png"); ttl = "Toyota Prius, measured parts, HWFET: engine operating points"
 load here."contour.gp"
 
 yl = "motor torque (N·m)"
 has_min = 1
 xcol = "motor_rad_s"; ycol = "motor_Nm"; oncol = "speed_mps"
+x1col = "motor.speed_rad_s"; y1col = "motor.torque_Nm"; on1col = "speed_mps"
 grid = d("motor_sr218n.grid"); bound = d("motor_sr218n_envelope.csv"); levels = motor_levels
 pts1 = d("wvu_futurecar_1997_hwfet_default.csv"); lab1 = "hevsim default"
 pts2 = d("wvu_futurecar_1997_hwfet_thesis.csv"); lab2 = "hevsim thesis"
@@ -101,9 +108,10 @@ set ylabel "net energy out of the pack (kWh); engine power / 100 kW"
 set y2label "state of charge (%)"
 set y2tics
 set ytics nomirror
-energy(vehicle, num, ttl) = sprintf('set output o("fig_%s.png"); set title "%s"; e = 0; plot d("%s_hwfet_default.csv") using "time_s":(e = e + column("battery_W") / 3.6e6) with lines lw 2 title "net pack energy (default)", "" using "time_s":(column("engine_W") / 1e5) with lines lc rgb "#999999" title "engine power (default)", "" using "time_s":(100 * column("soc")) axes x1y2 with lines lw 2 dt 2 title "SoC (default)", d("%s_hwfet_thesis.csv") using "time_s":(100 * column("soc")) axes x1y2 with lines lw 2 dt 3 title "SoC (thesis)"', num, ttl, vehicle, vehicle)
-eval energy("wvu_futurecar_1997", "4_2_1_futurecar97_hwfet_energy", "1997 WVU FutureCar (series), HWFET")
-eval energy("wvu_futurecar_1998", "4_3_1_futurecar98_hwfet_energy", "1998 WVU FutureCar (parallel), HWFET")
+# The default trace's columns: pack power, engine power and SoC (named by part in a composition).
+energy(vehicle, num, ttl, bcol, ecol, scol) = sprintf('set output o("fig_%s.png"); set title "%s"; e = 0; plot d("%s_hwfet_default.csv") using "time_s":(e = e + column("%s") / 3.6e6) with lines lw 2 title "net pack energy (default)", "" using "time_s":(column("%s") / 1e5) with lines lc rgb "#999999" title "engine power (default)", "" using "time_s":(100 * column("%s")) axes x1y2 with lines lw 2 dt 2 title "SoC (default)", d("%s_hwfet_thesis.csv") using "time_s":(100 * column("soc")) axes x1y2 with lines lw 2 dt 3 title "SoC (thesis)"', num, ttl, vehicle, bcol, ecol, scol, vehicle)
+eval energy("wvu_futurecar_1997", "4_2_1_futurecar97_hwfet_energy", "1997 WVU FutureCar (series), HWFET", "battery.terminal_W", "genset.engine_W", "battery.soc")
+eval energy("wvu_futurecar_1998", "4_3_1_futurecar98_hwfet_energy", "1998 WVU FutureCar (parallel), HWFET", "battery.terminal_W", "coupler.engine_W", "battery.soc")
 
 # --- Prius component power and speed against time (figs 4.4.2, 4.4.3)
 prius = d("toyota_prius_1997_hwfet_thesis.csv")

@@ -59,7 +59,7 @@ using namespace hevsim;
 
 /// A totals-only recorder that counts the allocations of the step loop:
 /// simulate() calls begin() just before it sets up the state and runs the
-/// steps, and finish() after the last step and the SoC read-out.
+/// steps; counting stops at the last step's record().
 struct loop_allocation_recorder {
   std::size_t* loop_allocations;
   void begin(const drive_cycle&) {
@@ -67,12 +67,18 @@ struct loop_allocation_recorder {
     counting = true;
   }
   template <class Out>
-  void record(const drive_cycle&, std::size_t, const Out&) noexcept {}
-  void finish(const run_result&) {
-    counting = false;
-    *loop_allocations = allocations;
+  void record(const drive_cycle& c, std::size_t k, const Out&) noexcept {
+    if (k + 1 == c.size()) {
+      counting = false;
+      *loop_allocations = allocations;
+    }
   }
+  void finish(const run_result&) noexcept {}
 };
+
+/// Allocations simulate() makes to name the lines parts keep for themselves:
+/// one per non-empty list (accounts, counters), and each long name.
+std::size_t part_line_allocations(const run_result& r);
 
 /// Allocations that copying `s` into a std::string needs: one if it is
 /// longer than the string's own buffer (the small-string optimisation), none otherwise.
@@ -82,6 +88,13 @@ drive_cycle first_samples(const drive_cycle& c, std::size_t n) {
   drive_cycle out = c;
   out.speed_mps.resize(n);
   return out;
+}
+
+std::size_t part_line_allocations(const run_result& r) {
+  std::size_t n = (r.parts.accounts.empty() ? 0 : 1) + (r.parts.counters.empty() ? 0 : 1);
+  for (const auto& a : r.parts.accounts) n += string_copy_allocations(a.name);
+  for (const auto& c : r.parts.counters) n += string_copy_allocations(c.name);
+  return n;
 }
 
 }  // namespace
@@ -114,13 +127,14 @@ TEST_CASE("allocation: simulate allocates only for the names it copies into its 
   const drive_cycle udds = report::cycle("udds");
   bench::for_each_vehicle([&](const std::string& name, const auto& pt) {
     CAPTURE(name);
-    const std::size_t expected = string_copy_allocations(pt.vehicle_id()) +
-                                 string_copy_allocations(pt.variant_name()) + string_copy_allocations(udds.name);
+    std::size_t expected = string_copy_allocations(pt.vehicle_id()) + string_copy_allocations(pt.variant_name()) +
+                           string_copy_allocations(udds.name);
     std::size_t n = 999;
     {
       const allocation_count count;
       const run_result r = simulate(pt, udds);
       n = count.value();
+      expected += part_line_allocations(r);
     }
     CHECK(n == expected);
   });

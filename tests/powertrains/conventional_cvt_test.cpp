@@ -31,8 +31,7 @@ namespace {
 const std::string data_dir = HEVSIM_DATA_DIR;
 
 using cvt_thesis_t = conventional<map_engine<nearest_cell>, pushbelt_cvt, thesis_cvt_ratio, thesis_conventional_rules>;
-using cvt_default_t =
-    conventional<map_engine<linear_interp>, pushbelt_cvt, best_efficiency_ratio, physical_conventional_rules>;
+using cvt_default_t = conventional_vehicle<map_engine<linear_interp>, pushbelt_cvt, best_efficiency_ratio>;
 
 static_assert(Powertrain<cvt_thesis_t>);
 static_assert(Powertrain<cvt_default_t>);
@@ -63,7 +62,10 @@ cvt_thesis_t thesis_cvt_car() {
 }
 cvt_default_t default_cvt_car() {
   const map_engine<linear_interp> engine(saturn_map(), {idle});
-  return cvt_default_t({"saturn_sl_1996", saturn_body(), 500.0, best_efficiency_ratio(engine), {}, {}}, engine, justy());
+  return make_conventional_vehicle(
+      conventional_vehicle_params<best_efficiency_ratio>{"saturn_sl_1996", saturn_body(), 500.0,
+                                                         best_efficiency_ratio(engine), {}},
+      engine, justy());
 }
 
 drive_cycle ftp_with_soak() {
@@ -156,12 +158,12 @@ TEST_CASE("conventional with the default CVT keeps the belt ratio within 0.46 to
   (void)simulate(default_cvt_car(), c, rec);
   for (std::size_t k = 0; k < rec.rows; ++k) {
     if (rec.at(k, "speed_mps") / 0.33 < 1e-3) continue;  // at rest the last ratio is shown
-    const double r = rec.at(k, "gear");
+    const double r = rec.at(k, "cvt.ratio");
     CAPTURE(k);
     CHECK(r >= 0.46);
     CHECK(r <= 2.6);
     // The gearbox input speed is wheel speed · 3.84 · 1.48 · ratio.
-    CHECK(rec.at(k, "gearbox_in_rad_s") ==
+    CHECK(rec.at(k, "cvt.input_rad_s") ==
           doctest::Approx(rec.at(k, "speed_mps") / 0.33 * 3.84 * 1.48 * r).epsilon(1e-12));
   }
 }

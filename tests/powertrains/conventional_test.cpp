@@ -7,6 +7,8 @@
 // map, hysteresis_shift with over-speed at the map's top speed, physical rules.
 #include <doctest/doctest.h>
 
+#include <boost/hana/at.hpp>
+
 #include <hevsim/components/engine_data.hpp>
 #include <hevsim/components/gearbox.hpp>
 #include <hevsim/components/map_engine.hpp>
@@ -33,7 +35,7 @@ namespace {
 template <class G>
 using thesis_conv = conventional<map_engine<nearest_cell>, G, thesis_shift, thesis_conventional_rules>;
 template <class G>
-using default_conv = conventional<map_engine<linear_interp>, G, hysteresis_shift, physical_conventional_rules>;
+using default_conv = conventional_vehicle<map_engine<linear_interp>, G, hysteresis_shift>;
 using thesis_passat_t = thesis_conv<manual_gearbox_5>;
 using default_passat_t = default_conv<manual_gearbox_5>;
 
@@ -75,9 +77,9 @@ thesis_passat_t thesis_passat() {
 
 default_passat_t default_passat() {
   const engine_map_data d = passat_map();
-  default_passat_t::params p{"vw_passat_1996", passat_body(), 500.0, {}, {}, {}};
+  conventional_vehicle_params<hysteresis_shift> p{"vw_passat_1996", passat_body(), 500.0, {}, {}};
   p.shift.overspeed_rpm = units::to_rpm(d.speed_rad_s[d.speed_rad_s.size() - 1]);
-  return {p, map_engine<linear_interp>(d, {idle}), passat_gearbox(d)};
+  return make_conventional_vehicle(p, map_engine<linear_interp>(d, {idle}), passat_gearbox(d));
 }
 
 drive_cycle ftp_with_soak() {
@@ -99,7 +101,19 @@ nlohmann::json tdi_json() {
   return nlohmann::json::parse(f);
 }
 
-double step_residual(const conventional_output& o) { return o.flows.residual(); }
+template <class Out>
+double step_residual(const Out& o) {
+  return o.flows.residual();
+}
+/// The gearbox's state and signals in a composed step (the chain's first part).
+template <class State>
+auto& gearbox_state(State& s) {
+  return boost::hana::at_c<0>(s.chain);
+}
+template <class Out>
+const auto& gear_signals(const Out& o) {
+  return boost::hana::at_c<0>(o.point.chain);
+}
 
 }  // namespace
 
@@ -164,28 +178,28 @@ TEST_CASE("conventional: mpge uses each variant's mile and gallon") {
 TEST_CASE("conventional: a steady 45 mph step of the default variant books the driveline losses by hand") {
   const auto pt = default_passat();
   const drive_cycle c = steady_45();
-  conventional_state s;
-  s.gear = 5;
-  s.since_shift_s = 1e9;
-  const conventional_output o = pt.step(s, c, 100);
+  default_passat_t::state_type s{};
+  gearbox_state(s).gear = 5;
+  gearbox_state(s).since_shift_s = 1e9;
+  const default_passat_t::output_type o = pt.step(s, c, 100);
 
   // Road load at V = 45·0.44704 = 20.1168 m/s, a = 0:
   const double v = 45.0 * 0.44704;
   const double aero = 0.5 * 1.2 * 0.34 * 1.9 * v * v * v;  // ≈ 3155.4 W
   const double rolling = 0.0065 * 1474.0 * 9.81 * v;       // ≈ 1890.8 W
   const double p_w = aero + rolling;                      // ≈ 5046.2 W
-  CHECK(o.point.accel_mps2 == doctest::Approx(0.0));
-  CHECK(o.point.wheel_W == doctest::Approx(p_w).epsilon(1e-9));
+  CHECK(o.point.wheels.accel_mps2 == doctest::Approx(0.0));
+  CHECK(o.point.wheels.wheel_W == doctest::Approx(p_w).epsilon(1e-9));
   CHECK(o.flows.sinks.aero == doctest::Approx(aero).epsilon(1e-12));
   CHECK(o.flows.sinks.rolling == doctest::Approx(rolling).epsilon(1e-12));
 
   // Gear 5 holds: 5th turns at 20.1168/0.33·4.8·0.741 = 216.8 rad/s (2070 rpm) > 1100 rpm
   // and needs ≈ 28 N·m, far below 0.9 of full load (≈ 178 N·m); there is no 6th.
   const double w_in = v / 0.33 * 4.8 * 0.741;
-  CHECK(o.point.gear == 5.0);
+  CHECK(gear_signals(o).gear == 5.0);
   CHECK_FALSE(o.events.shifted);
-  CHECK(o.point.gearbox_in_rad_s == doctest::Approx(w_in).epsilon(1e-12));
-  CHECK(o.point.engine_rad_s == doctest::Approx(w_in).epsilon(1e-12));  // clutch engaged: above idle
+  CHECK(gear_signals(o).input_rad_s == doctest::Approx(w_in).epsilon(1e-12));
+  CHECK(o.point.drive.speed_rad_s == doctest::Approx(w_in).epsilon(1e-12));  // clutch engaged: above idle
 
   // Losses where they occur: final drive P_w/0.95 − P_w, gear (P_w/0.95)/0.955 − P_w/0.95.
   const double fd_in = p_w / 0.95;
@@ -199,18 +213,18 @@ TEST_CASE("conventional: a steady 45 mph step of the default variant books the d
 
   // Crankshaft: gearbox input plus accessories; torque = that / ω_in.
   const double shaft = gb_in + 500.0;
-  CHECK(o.point.engine_W == doctest::Approx(shaft).epsilon(1e-9));
+  CHECK(o.point.drive.crank_W == doctest::Approx(shaft).epsilon(1e-9));
   CHECK(o.crank_W == doctest::Approx(shaft).epsilon(1e-9));
-  CHECK(o.point.engine_Nm == doctest::Approx(shaft / w_in).epsilon(1e-9));  // ≈ 27.96 N·m
+  CHECK(o.point.drive.torque_Nm == doctest::Approx(shaft / w_in).epsilon(1e-9));  // ≈ 27.96 N·m
   CHECK_FALSE(o.events.engine_torque_limited);
 
   // Fuel from the engine component at that point; engine loss = fuel − crank.
-  const double fuel = pt.engine().fuel(w_in, shaft / w_in).fuel_W;
-  CHECK(o.point.fuel_W == doctest::Approx(fuel).epsilon(1e-9));
+  const double fuel = pt.drive().engine.fuel(w_in, shaft / w_in).fuel_W;
+  CHECK(o.point.drive.fuel_W == doctest::Approx(fuel).epsilon(1e-9));
   CHECK(o.flows.sinks.engine_loss == doctest::Approx(fuel - shaft).epsilon(1e-9));
-  CHECK(o.point.engine_efficiency == doctest::Approx(shaft / fuel).epsilon(1e-9));
-  CHECK(o.point.engine_efficiency > 0.1);   // a diesel at 2070 rpm and light load:
-  CHECK(o.point.engine_efficiency < 0.45);  // well inside physical limits
+  CHECK(o.point.drive.efficiency == doctest::Approx(shaft / fuel).epsilon(1e-9));
+  CHECK(o.point.drive.efficiency > 0.1);   // a diesel at 2070 rpm and light load:
+  CHECK(o.point.drive.efficiency < 0.45);  // well inside physical limits
   CHECK(o.events.engine_on);
   CHECK(std::abs(step_residual(o)) < 1e-9 * fuel);  // the step closes its own balance
 }
@@ -218,18 +232,18 @@ TEST_CASE("conventional: a steady 45 mph step of the default variant books the d
 TEST_CASE("conventional: the default variant shifts from 4th to 5th at a steady 45 mph") {
   const auto pt = default_passat();
   const drive_cycle c = steady_45();
-  conventional_state s;
-  s.gear = 4;
-  s.since_shift_s = 10.0;
-  const conventional_output o = pt.step(s, c, 100);
+  default_passat_t::state_type s{};
+  gearbox_state(s).gear = 4;
+  gearbox_state(s).since_shift_s = 10.0;
+  const default_passat_t::output_type o = pt.step(s, c, 100);
   // 4th: 2070·0.888/0.741 = 2481 rpm, light load: no down-shift. 5th would turn at
   // 2070 rpm >= 1500 and need ≈ 28 N·m <= 0.6·178 N·m: up.
-  CHECK(o.point.gear == 5.0);
+  CHECK(gear_signals(o).gear == 5.0);
   CHECK(o.events.shifted);
   CHECK_FALSE(o.events.shift_reversal);  // no earlier shift to reverse
-  CHECK(s.gear == 5);
-  CHECK(s.since_shift_s == doctest::Approx(1.0));  // reset to 0 at the shift, then one step of 1 s
-  CHECK(s.last_shift_direction == 1);
+  CHECK(gearbox_state(s).gear == 5);
+  CHECK(gearbox_state(s).since_shift_s == doctest::Approx(1.0));  // reset to 0 at the shift, then one step of 1 s
+  CHECK(gearbox_state(s).last_shift_direction == 1);
 }
 
 TEST_CASE("conventional: at launch below idle speed the default variant slips the clutch at idle") {
@@ -237,19 +251,19 @@ TEST_CASE("conventional: at launch below idle speed the default variant slips th
   drive_cycle c;
   c.name = "ramp";
   c.speed_mps = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0};  // a = 1 m/s² everywhere inside
-  conventional_state s;  // first gear
-  const conventional_output o = pt.step(s, c, 1);
+  default_passat_t::state_type s{};  // first gear
+  const default_passat_t::output_type o = pt.step(s, c, 1);
   // k = 1: a = (−3·1 + 4·2 − 3)/2 = 1 m/s²; V = 1 m/s:
   // P_w = 1474·1·1 + ½·1.2·0.34·1.9·1 + 0.0065·1474·9.81·1 = 1474 + 0.3876 + 93.989 ≈ 1568.4 W.
   const double p_w = 1474.0 + 0.5 * 1.2 * 0.34 * 1.9 + 0.0065 * 1474.0 * 9.81;
-  CHECK(o.point.wheel_W == doctest::Approx(p_w).epsilon(1e-12));
+  CHECK(o.point.wheels.wheel_W == doctest::Approx(p_w).epsilon(1e-12));
   // 1st: ω_in = 1/0.33·4.8·3.083 = 44.84 rad/s (428 rpm) < ω_idle = 83.78 rad/s: slip.
   // (2nd would turn at 254 rpm < 1500: no up-shift.)
   const double w_in = 1.0 / 0.33 * 4.8 * 3.083;
   const double w_idle = 800.0 * units::rpm;
-  CHECK(o.point.gear == 1.0);
-  CHECK(o.point.gearbox_in_rad_s == doctest::Approx(w_in).epsilon(1e-12));
-  CHECK(o.point.engine_rad_s == doctest::Approx(w_idle).epsilon(1e-12));
+  CHECK(gear_signals(o).gear == 1.0);
+  CHECK(gear_signals(o).input_rad_s == doctest::Approx(w_in).epsilon(1e-12));
+  CHECK(o.point.drive.speed_rad_s == doctest::Approx(w_idle).epsilon(1e-12));
   // Clutch torque carries the gearbox input torque; the slip loss is T·(ω_idle − ω_in).
   const double gb_in = p_w / 0.95 / 0.96;
   const double t_clutch = gb_in / w_in;  // ≈ 38.35 N·m
@@ -257,8 +271,8 @@ TEST_CASE("conventional: at launch below idle speed the default variant slips th
   CHECK(o.flows.sinks.final_drive == doctest::Approx(p_w / 0.95 - p_w).epsilon(1e-9));
   CHECK(o.flows.sinks.gearbox == doctest::Approx(gb_in - p_w / 0.95).epsilon(1e-9));
   const double shaft = t_clutch * w_idle + 500.0;  // ≈ 3713 W
-  CHECK(o.point.engine_W == doctest::Approx(shaft).epsilon(1e-9));
-  CHECK(o.point.engine_Nm == doctest::Approx(shaft / w_idle).epsilon(1e-9));
+  CHECK(o.point.drive.crank_W == doctest::Approx(shaft).epsilon(1e-9));
+  CHECK(o.point.drive.torque_Nm == doctest::Approx(shaft / w_idle).epsilon(1e-9));
   CHECK(o.flows.stored.kinetic == doctest::Approx(1474.0).epsilon(1e-12));  // m·a·V
   CHECK_FALSE(o.events.engine_torque_limited);  // ≈ 44 N·m, well under full load
   CHECK(std::abs(step_residual(o)) < 1e-9 * o.flows.sources.fuel);
@@ -286,27 +300,27 @@ TEST_CASE("conventional: in a hard overrun the default variant cuts fuel, brakes
   drive_cycle c;
   c.name = "decel";
   for (int k = 0; k <= 10; ++k) c.speed_mps.push_back(30.0 - 2.0 * k);  // −2 m/s²
-  conventional_state s;
-  s.gear = 5;
-  s.since_shift_s = 1e9;
-  const conventional_output o = pt.step(s, c, 5);
+  default_passat_t::state_type s{};
+  gearbox_state(s).gear = 5;
+  gearbox_state(s).since_shift_s = 1e9;
+  const default_passat_t::output_type o = pt.step(s, c, 5);
   // k = 5: V = 20 m/s, a = −2 m/s² (exact for a linear trace):
   // P_w = 1474·(−2)·20 + ½·1.2·0.34·1.9·8000 + 0.0065·1474·9.81·20 = −58960 + 3100.8 + 1879.8 ≈ −53979 W.
   const double p_w = 1474.0 * -2.0 * 20.0 + 0.5 * 1.2 * 0.34 * 1.9 * 8000.0 + 0.0065 * 1474.0 * 9.81 * 20.0;
-  CHECK(o.point.wheel_W == doctest::Approx(p_w).epsilon(1e-12));
+  CHECK(o.point.wheels.wheel_W == doctest::Approx(p_w).epsilon(1e-12));
   // 5th (top) holds: 20/0.33·4.8·0.741 = 215.6 rad/s (2059 rpm) > 1100 rpm, negative torque.
   const double w_in = 20.0 / 0.33 * 4.8 * 0.741;
-  CHECK(o.point.gear == 5.0);
-  CHECK(o.point.engine_rad_s == doctest::Approx(w_in).epsilon(1e-12));
+  CHECK(gear_signals(o).gear == 5.0);
+  CHECK(o.point.drive.speed_rad_s == doctest::Approx(w_in).epsilon(1e-12));
   // The engine can absorb −T_ct·ω plus the 500 W of accessories; T_ct(215.6) ≈ −54.0 N·m,
   // so ≈ 12.1 kW, far less than the 0.95·0.955·53 979 ≈ 48 972 W coming back through the driveline.
   const double t_ct = closed_throttle_by_hand(w_in);
   const double absorb = -t_ct * w_in + 500.0;
   const double wheel_limit = -absorb / (0.95 * 0.955);  // wheel power that just fills it
-  CHECK(o.point.brakes_W == doctest::Approx(wheel_limit - p_w).epsilon(1e-9));
   CHECK(o.flows.sinks.brakes == doctest::Approx(wheel_limit - p_w).epsilon(1e-9));
-  CHECK(o.point.engine_Nm == doctest::Approx(t_ct).epsilon(1e-9));  // motored at the closed-throttle torque
-  CHECK(o.point.fuel_W == 0.0);                                       // fuel cut
+  CHECK(o.flows.sinks.brakes == doctest::Approx(wheel_limit - p_w).epsilon(1e-9));
+  CHECK(o.point.drive.torque_Nm == doctest::Approx(t_ct).epsilon(1e-9));  // motored at the closed-throttle torque
+  CHECK(o.point.drive.fuel_W == 0.0);                                       // fuel cut
   CHECK(o.flows.sources.fuel == 0.0);
   // Driveline losses on the reverse flow (wheel_limit < 0): the final drive passes 0.95 of it,
   // loss = 0.95·wheel − wheel = −0.05·wheel > 0; the gear passes 0.955 of that, loss = fd_in·0.955 − fd_in > 0.
@@ -354,16 +368,16 @@ double idle_fuel_W_by_hand() {
 TEST_CASE("conventional: at rest with the key on the default variant burns the map's idle fuel") {
   const auto pt = default_passat();
   const drive_cycle c = steady_speed(0.0, 10.0);
-  conventional_state s;
-  const conventional_output o = pt.step(s, c, 3);
+  default_passat_t::state_type s{};
+  const default_passat_t::output_type o = pt.step(s, c, 3);
   const double w_idle = 800.0 * units::rpm;
-  CHECK(o.point.gear == 1.0);
-  CHECK(o.point.engine_rad_s == doctest::Approx(w_idle));
-  CHECK(o.point.engine_Nm == doctest::Approx(500.0 / w_idle));  // accessories only
-  CHECK(o.point.engine_W == doctest::Approx(500.0));
-  CHECK(o.point.fuel_W == doctest::Approx(idle_fuel_W_by_hand()).epsilon(1e-12));
+  CHECK(gear_signals(o).gear == 1.0);
+  CHECK(o.point.drive.speed_rad_s == doctest::Approx(w_idle));
+  CHECK(o.point.drive.torque_Nm == doctest::Approx(500.0 / w_idle));  // accessories only
+  CHECK(o.point.drive.crank_W == doctest::Approx(500.0));
+  CHECK(o.point.drive.fuel_W == doctest::Approx(idle_fuel_W_by_hand()).epsilon(1e-12));
   // And the same as the component asked directly.
-  CHECK(o.point.fuel_W == doctest::Approx(pt.engine().fuel(w_idle, 500.0 / w_idle).fuel_W).epsilon(1e-12));
+  CHECK(o.point.drive.fuel_W == doctest::Approx(pt.drive().engine.fuel(w_idle, 500.0 / w_idle).fuel_W).epsilon(1e-12));
   CHECK(o.events.engine_map_extrapolated);  // below the lowest torque row
   CHECK(o.flows.sinks.brakes == 0.0);
   CHECK(o.flows.sinks.gearbox == 0.0);

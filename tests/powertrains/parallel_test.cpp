@@ -11,6 +11,8 @@
 // speed) and EV runs (engine never on, start full).
 #include <doctest/doctest.h>
 
+#include <boost/hana/at.hpp>
+
 #include <hevsim/components/battery.hpp>
 #include <hevsim/components/cold_start.hpp>
 #include <hevsim/components/engine_data.hpp>
@@ -44,12 +46,13 @@ using futurecar = parallel<Engine, thesis_battery, manual_gearbox_5, Shift, Cont
 
 template <class Accel = five_point_acceleration>
 using thesis_car = futurecar<map_engine<nearest_cell>, thesis_shift, semi_load_following, thesis_parallel_rules, Accel>;
+// The default variants are compositions of parts (parallel_hybrid).
 template <class Accel = five_point_acceleration>
-using default_car =
-    futurecar<map_engine<linear_interp>, hysteresis_shift, semi_load_following, physical_parallel_rules, Accel>;
+using default_car = parallel_hybrid<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, hysteresis_shift,
+                                    semi_load_following, linear_cold_start, Accel>;
 using thesis_ev = futurecar<map_engine<nearest_cell>, thesis_shift, parallel_engine_never_on, thesis_parallel_rules>;
-using default_ev =
-    futurecar<map_engine<linear_interp>, hysteresis_shift, parallel_engine_never_on, physical_parallel_rules>;
+using default_ev = parallel_hybrid<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, hysteresis_shift,
+                                   parallel_engine_never_on>;
 
 static_assert(Powertrain<thesis_car<>>);
 static_assert(Powertrain<default_car<>>);
@@ -103,8 +106,9 @@ thesis_car<Accel> make_thesis() {
 template <class Accel = five_point_acceleration>
 default_car<Accel> make_default() {
   const parts p = futurecar_parts();
-  return default_car<Accel>({"wvu_futurecar_1998", futurecar_body(), 500.0, {}, p.default_gears, {}, {}, {}},
-                            map_engine<linear_interp>(p.engine, {idle}), p.motor, pack, p.gearbox);
+  return make_parallel_hybrid<Accel>(
+      parallel_hybrid_params<hysteresis_shift>{"wvu_futurecar_1998", futurecar_body(), 500.0, {}, p.default_gears, {}, {}},
+      map_engine<linear_interp>(p.engine, {idle}), p.motor, pack, p.gearbox);
 }
 thesis_ev make_thesis_ev() {
   const parts p = futurecar_parts();
@@ -117,8 +121,19 @@ default_ev make_default_ev() {
   const parts p = futurecar_parts();
   parallel_common common;
   common.initial_soc = 1.0;
-  return default_ev({"wvu_futurecar_1998", futurecar_body(), 500.0, common, p.default_gears, {}, {}, {}},
-                    map_engine<linear_interp>(p.engine, {idle}), p.motor, pack, p.gearbox);
+  return make_parallel_hybrid(
+      parallel_hybrid_params<hysteresis_shift, parallel_engine_never_on>{"wvu_futurecar_1998", futurecar_body(), 500.0,
+                                                                          common, p.default_gears, {}, {}},
+      map_engine<linear_interp>(p.engine, {idle}), p.motor, pack, p.gearbox);
+}
+
+/// A thesis trace column's name in the composed default's trace.
+std::string column(bool composed, const std::string& thesis_name) {
+  if (!composed) return thesis_name;
+  if (thesis_name == "accel_mps2" || thesis_name == "brakes_W") return "wheels." + thesis_name;
+  if (thesis_name == "battery_W") return "battery.terminal_W";
+  if (thesis_name == "speed_mps" || thesis_name.rfind("sink_", 0) == 0) return thesis_name;
+  return "coupler." + thesis_name;
 }
 
 drive_cycle ftp_with_soak() {
@@ -158,20 +173,20 @@ constexpr double gear_eta[] = {0.96, 0.96, 0.96, 0.98, 0.955};  // thesis manual
 TEST_CASE("parallel default rules slip the clutch at launch by the hand-computed power") {
   const auto pt = make_default<backward_difference_acceleration>();
   const drive_cycle c = up_and_down();
-  parallel_state s = pt.initial_state(c);
+  auto s = pt.initial_state(c);
   (void)pt.step(s, c, 0);
-  const parallel_output o = pt.step(s, c, 1);
+  const auto o = pt.step(s, c, 1);
 
   // k = 1: V = 1 m/s, a = (1 − 0)/1 = 1 m/s² (backward difference).
   // P_w = 1584·1·1 + 0.38130 + 101.00376 = 1685.385 W.
   const double p_w = wheel_W(1.0, 1.0);
   CHECK(p_w == doctest::Approx(1685.385).epsilon(1e-6));
-  CHECK(o.point.wheel_W == doctest::Approx(p_w).epsilon(1e-12));
+  CHECK(o.point.wheels.wheel_W == doctest::Approx(p_w).epsilon(1e-12));
   // First gear (up-shift to 2nd would turn it at 3.03·3.9·1.833 = 21.7 rad/s, below 1500 rpm).
-  CHECK(o.point.gear == 1.0);
+  CHECK(boost::hana::at_c<0>(o.point.chain).gear == 1.0);
   // ω_wheel = 1/0.33 = 3.0303 rad/s; gearbox input ω_in = 3.0303·3.9·3.083 = 36.435 rad/s (348 rpm).
   const double w_in = 1.0 / 0.33 * 3.9 * 3.083;
-  CHECK(o.point.gearbox_in_rad_s == doctest::Approx(w_in).epsilon(1e-12));
+  CHECK(boost::hana::at_c<0>(o.point.chain).input_rad_s == doctest::Approx(w_in).epsilon(1e-12));
   // Losses where they occur: final drive P_w/0.95 − P_w, gear (P_w/0.95)/0.96 − P_w/0.95.
   const double fd_in = p_w / 0.95, p_in = fd_in / 0.96;  // P_in = P_w/(0.95·0.96) = 1848.0 W
   CHECK(o.flows.sinks.final_drive == doctest::Approx(fd_in - p_w).epsilon(1e-9));
@@ -182,14 +197,14 @@ TEST_CASE("parallel default rules slip the clutch at launch by the hand-computed
   const double t_clutch = p_in / w_in;
   const double slip = t_clutch * (w_min - w_in);
   CHECK(slip == doctest::Approx(3463.5).epsilon(1e-3));
-  CHECK(o.point.clutch_slip_W == doctest::Approx(slip).epsilon(1e-9));
+  CHECK(o.point.drive.clutch_slip_W == doctest::Approx(slip).epsilon(1e-9));
   CHECK(o.flows.sinks.clutch == doctest::Approx(slip).epsilon(1e-9));
-  CHECK(o.point.shaft_rad_s == doctest::Approx(w_min).epsilon(1e-12));
+  CHECK(o.point.drive.shaft_rad_s == doctest::Approx(w_min).epsilon(1e-12));
   // SoC 0.70 ≥ 0.60: engine off, so the motor (at 1.65·104.72 rad/s) turns the slipping shaft
   // with T·ω_shaft = P_in + slip = 5311 W.
-  CHECK(o.point.engine_W == 0.0);
-  CHECK(o.point.motor_rad_s == doctest::Approx(1.65 * w_min).epsilon(1e-12));
-  CHECK(o.point.motor_Nm * o.point.motor_rad_s == doctest::Approx(t_clutch * w_min).epsilon(1e-9));
+  CHECK(o.point.drive.engine_W == 0.0);
+  CHECK(o.point.drive.motor_rad_s == doctest::Approx(1.65 * w_min).epsilon(1e-12));
+  CHECK(o.point.drive.motor_Nm * o.point.drive.motor_rad_s == doctest::Approx(t_clutch * w_min).epsilon(1e-9));
   CHECK(std::abs(o.flows.residual()) < 1e-9 * p_w);
 }
 
@@ -203,7 +218,7 @@ TEST_CASE("parallel default rules record the launch slip in the trace") {
   const double p_in = wheel_W(1.0, 1.0) / (0.95 * 0.96);
   const double w_in = 1.0 / 0.33 * 3.9 * 3.083, w_min = 1000.0 * rpm_by_hand;
   const double slip = p_in / w_in * (w_min - w_in);
-  CHECK(rec.at(1, "clutch_slip_W") == doctest::Approx(slip).epsilon(1e-9));
+  CHECK(rec.at(1, "coupler.clutch_slip_W") == doctest::Approx(slip).epsilon(1e-9));
   CHECK(rec.at(1, "sink_clutch_W") == doctest::Approx(slip).epsilon(1e-9));
   CHECK(rec.at(0, "sink_clutch_W") == 0.0);  // at rest nothing crosses the clutch
   CHECK(r.ledger.sinks.clutch >= slip * c.dt_s);
@@ -272,23 +287,23 @@ TEST_CASE("parallel variants do not regenerate below 5 m/s and brake instead") {
     CAPTURE(k);
     REQUIRE(braking > 0.0);
     for (const trace_recorder* rec : {&rt, &rd}) {
-      CHECK(rec->at(k, "accel_mps2") == -1.0);
-      CHECK(rec->at(k, "brakes_W") == doctest::Approx(braking).epsilon(1e-9));
-      CHECK(rec->at(k, "sink_brakes_W") == doctest::Approx(braking).epsilon(1e-9));
+      CHECK(rec->at(k, column(rec == &rd, "accel_mps2")) == -1.0);
+      CHECK(rec->at(k, column(rec == &rd, "brakes_W")) == doctest::Approx(braking).epsilon(1e-9));
+      CHECK(rec->at(k, column(rec == &rd, "sink_brakes_W")) == doctest::Approx(braking).epsilon(1e-9));
       // The motor is not generating: it draws (its no-load loss) or nothing.
-      CHECK(rec->at(k, "motor_elec_W") >= 0.0);
-      CHECK(rec->at(k, "motor_Nm") >= 0.0);
+      CHECK(rec->at(k, column(rec == &rd, "motor_elec_W")) >= 0.0);
+      CHECK(rec->at(k, column(rec == &rd, "motor_Nm")) >= 0.0);
       // The battery is not charged: it delivers the accessories and any motor loss.
-      CHECK(rec->at(k, "battery_W") > 0.0);
+      CHECK(rec->at(k, column(rec == &rd, "battery_W")) > 0.0);
     }
   }
   CHECK(-wheel_W(3.0, -1.0) == doctest::Approx(4438.69).epsilon(1e-5));
   // By contrast, at 11 m/s (k = 14) the braking power −P_w = 15 805 W is regenerated:
   // the motor feeds the bus and the brakes take nothing.
   for (const trace_recorder* rec : {&rt, &rd}) {
-    CHECK(rec->at(14, "speed_mps") == 11.0);
-    CHECK(rec->at(14, "motor_elec_W") < 0.0);
-    CHECK(rec->at(14, "brakes_W") == 0.0);
+    CHECK(rec->at(14, column(rec == &rd, "speed_mps")) == 11.0);
+    CHECK(rec->at(14, column(rec == &rd, "motor_elec_W")) < 0.0);
+    CHECK(rec->at(14, column(rec == &rd, "brakes_W")) == 0.0);
   }
 }
 

@@ -50,8 +50,8 @@ doctest::Approx rel(double v, double tol = 1e-9) { return doctest::Approx(v).eps
 
 using thesis_car = power_split<map_engine<nearest_cell>, fixed_efficiency_generator, thesis_battery, rules_own_control,
                                thesis_power_split_rules>;
-using measured_car =
-    power_split<map_engine<linear_interp>, map_motor, rint_battery, best_line_split, physical_power_split_rules>;
+// The default (measured) car is a composition of parts (power_split_hybrid).
+using measured_car = power_split_hybrid<map_engine<linear_interp>, map_motor, rint_battery>;
 
 static_assert(Powertrain<thesis_car>);
 static_assert(Powertrain<measured_car>);
@@ -108,7 +108,9 @@ measured_car make_measured(double mesh_efficiency = 1.0) {
   common.mg1_max_speed_rad_s = 5500.0 * units::rpm;
   best_line_split control;
   control.line = best_efficiency_line(engine);
-  return measured_car({"toyota_prius_1997_measured", body, 700.0, common, control, {}, {}}, engine, mg1, mg2, pack);
+  return make_power_split_hybrid(
+      power_split_hybrid_params<>{"toyota_prius_1997_measured", body, 700.0, common, control, {}}, engine, mg1, mg2,
+      pack);
 }
 
 const thesis_car& the_thesis_car() {
@@ -166,9 +168,17 @@ const std::vector<traced_run>& measured_runs() {
 }
 
 /// Column accessor for one run's trace.
+/// A trace's value by the thesis variant's signal name; a composition's
+/// trace names its signals by part ("split.engine_rad_s").
 struct rows {
   const trace_recorder& t;
-  double operator()(std::size_t r, const char* name) const { return t.at(r, name); }
+  double operator()(std::size_t r, const std::string& name) const {
+    if (std::isnan(t.at(0, "split.mode"))) return t.at(r, name);  // not a composition
+    if (name == "wheel_W") return t.at(r, "wheels.wheel_W");
+    if (name == "soc") return t.at(r, "battery.soc");
+    if (name == "speed_mps" || name == "time_s" || name.rfind("sink_", 0) == 0) return t.at(r, name);
+    return t.at(r, "split." + name);
+  }
 };
 
 }  // namespace
@@ -428,7 +438,7 @@ TEST_CASE("power_split with the default rules does not count MG1 held at its spe
 
 TEST_CASE("power_split with the default rules keeps MG2 torque in its envelope and counts each step it clips") {
   const measured_car& car = the_measured_car();
-  const map_motor& mg2 = car.motor();
+  const map_motor& mg2 = car.drive().mg2;
   std::size_t total_beyond = 0;
   for (const traced_run& run : measured_runs()) {
     const rows at{run.trace};

@@ -23,6 +23,8 @@
 #include <hevsim/powertrains/electric.hpp>
 #include <hevsim/powertrains/series.hpp>
 
+#include <boost/hana/at.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -46,11 +48,11 @@ using futurecar = series<Engine, B, manual_gearbox_5, Shift, Controller, Rules>;
 // variants with the least-electrical-power gear choice behind the 1.65 motor ratio, and the EV
 // runs as battery_electric (the series powertrain with no engine and engine_never_on).
 using thesis_car = futurecar<map_engine<nearest_cell>, thesis_battery, thesis_shift, thermostat, thesis_series_rules>;
-using default_car =
-    futurecar<map_engine<linear_interp>, thesis_battery, least_power_gear, thermostat, physical_series_rules>;
-using hawker_car = futurecar<map_engine<linear_interp>, rint_battery, least_power_gear, thermostat, physical_series_rules>;
+// The default variants are compositions of parts (series_hybrid, electric_vehicle).
+using default_car = series_hybrid<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, least_power_gear>;
+using hawker_car = series_hybrid<map_engine<linear_interp>, rint_battery, manual_gearbox_5, least_power_gear>;
 using thesis_ev = battery_electric<thesis_battery, manual_gearbox_5, thesis_shift, thesis_series_rules>;
-using default_ev = battery_electric<thesis_battery, manual_gearbox_5, least_power_gear, physical_series_rules>;
+using default_ev = electric_vehicle<thesis_battery, manual_gearbox_5, least_power_gear>;
 
 static_assert(Powertrain<thesis_car>);
 static_assert(Powertrain<default_car>);
@@ -108,13 +110,13 @@ thesis_car make_thesis() {
 }
 default_car make_default() {
   const parts& p = shared();
-  return {{"wvu_futurecar_1997", futurecar_body(), 500.0, {}, p.gears, {}, {}, {}},
-          map_engine<linear_interp>(p.engine, {p.idle}), p.motor, p.pack, p.gearbox};
+  return make_series_hybrid(series_hybrid_params<least_power_gear>{"wvu_futurecar_1997", futurecar_body(), 500.0, {}, p.gears, {}, {}},
+                            map_engine<linear_interp>(p.engine, {p.idle}), p.motor, p.pack, p.gearbox);
 }
 hawker_car make_hawker() {
   const parts& p = shared();
-  return {{"wvu_futurecar_1997", futurecar_body(), 500.0, {}, p.gears, {}, {}, {}},
-          map_engine<linear_interp>(p.engine, {p.idle}), p.motor, p.hawker, p.gearbox};
+  return make_series_hybrid(series_hybrid_params<least_power_gear>{"wvu_futurecar_1997", futurecar_body(), 500.0, {}, p.gears, {}, {}},
+                            map_engine<linear_interp>(p.engine, {p.idle}), p.motor, p.hawker, p.gearbox);
 }
 thesis_ev make_thesis_ev() {
   const parts& p = shared();
@@ -123,8 +125,10 @@ thesis_ev make_thesis_ev() {
 }
 default_ev make_default_ev() {
   const parts& p = shared();
-  return {{"wvu_futurecar_1997", futurecar_body(), 500.0, ev_common(), p.gears, {}, {}, {}}, no_engine{}, p.motor,
-          p.pack, p.gearbox};
+  const series_common c = ev_common();
+  return make_electric_vehicle(electric_vehicle_params<least_power_gear>{"wvu_futurecar_1997", futurecar_body(), 500.0, c.motor_ratio, c.regen_limit_W,
+                                c.initial_soc, p.gears},
+                               p.motor, p.pack, p.gearbox);
 }
 
 drive_cycle ftp_with_soak() {
@@ -149,12 +153,16 @@ struct watch_recorder {
   std::size_t non_finite = 0;
   double worst_step_residual = 0.0;
   void begin(const drive_cycle&) noexcept {}
-  void record(const drive_cycle&, std::size_t, const series_output& out) noexcept {
-    const auto& p = out.point;
-    soc_min = std::min(soc_min, p.soc);
-    soc_max = std::max(soc_max, p.soc);
-    for (double v : {p.soc, p.battery_W, p.battery_V, p.battery_A, p.motor_elec_W, p.fuel_W})
+  template <class Out>
+  void record(const drive_cycle&, std::size_t, const Out& out) noexcept {
+    double soc = 0.0;
+    if constexpr (requires { out.point.soc; }) soc = out.point.soc;  // the thesis's series_output
+    else soc = out.point.battery.soc;                               // a composition: the bus's signals
+    soc_min = std::min(soc_min, soc);
+    soc_max = std::max(soc_max, soc);
+    hevsim::detail::for_each_signal(out.point, [&](const char*, const char*, double v) {
       if (!std::isfinite(v)) ++non_finite;
+    });
     worst_step_residual = std::max(worst_step_residual, out.flows.relative_residual());
   }
   void finish(const run_result&) noexcept {}
@@ -244,27 +252,28 @@ TEST_CASE("series: the thesis EV on US06 hits the battery power limit and books 
 TEST_CASE("series: a steady 45 mph step of the default EV draws motor electrical power plus 500 W from the pack") {
   const default_ev car = make_default_ev();
   const drive_cycle c = steady_speed(45.0 * units::mph, 500.0, 1.0, "steady_45mph");
-  series_state s = car.initial_state(c);
+  default_ev::state_type s = car.initial_state(c);
   const std::size_t k_test = 250;
   for (std::size_t k = 0; k < k_test; ++k) (void)car.step(s, c, k);
   const double soc_before = s.battery.soc;
-  const series_output out = car.step(s, c, k_test);
+  const default_ev::output_type out = car.step(s, c, k_test);
   const auto& p = out.point;
+  const auto& motor = car.drive().machine;
 
   // Road load at constant speed (five-point acceleration of a flat trace is 0):
   // aero = ½·1.2·0.30·2.05·V³, rolling = 0.005·1800·9.81·V.
   const double v = 45.0 * 0.44704;  // 20.1168 m/s
   const double aero = 0.5 * 1.2 * 0.30 * 2.05 * v * v * v;
   const double rolling = 0.005 * 1800.0 * 9.81 * v;
-  CHECK(p.accel_mps2 == doctest::Approx(0.0).epsilon(1e-12));  // (v − 8v + 8v − v)/12: 0 up to rounding
+  CHECK(p.wheels.accel_mps2 == doctest::Approx(0.0).epsilon(1e-12));  // (v − 8v + 8v − v)/12: 0 up to rounding
   CHECK(out.flows.sinks.aero == rel(aero));
   CHECK(out.flows.sinks.rolling == rel(rolling));
-  CHECK(p.wheel_W == rel(aero + rolling));  // ≈ 3.00 kW + 1.78 kW
+  CHECK(p.wheels.wheel_W == rel(aero + rolling));  // ≈ 3.00 kW + 1.78 kW
   CHECK(std::abs(out.flows.stored.kinetic) < 1e-6);  // m·a·V with a ≈ 1e-15 from rounding
 
   // Driveline back to the motor in the gear chosen: fd_in = P/0.95, gb_in = fd_in/η_g,
   // ω_m = (V/0.33)·3.9·ratio_g·1.65, T_m = gb_in/ω_m.
-  const auto g = static_cast<std::size_t>(p.gear);
+  const auto g = static_cast<std::size_t>(boost::hana::at_c<0>(p.chain).gear);
   REQUIRE(g >= 1);
   REQUIRE(g <= 5);
   const double ratios[5] = {3.083, 1.833, 1.217, 0.888, 0.741};
@@ -273,12 +282,12 @@ TEST_CASE("series: a steady 45 mph step of the default EV draws motor electrical
   const double fd_in = p_w / 0.95, gb_in = fd_in / etas[g - 1];
   const double w_m = v / 0.33 * 3.9 * ratios[g - 1] * 1.65;
   const double t_m = gb_in / w_m;
-  CHECK(p.motor_rad_s == rel(w_m));
-  CHECK(p.motor_Nm == rel(t_m));
+  CHECK(p.drive.speed_rad_s == rel(w_m));
+  CHECK(p.drive.torque_Nm == rel(t_m));
   CHECK(out.flows.sinks.final_drive == rel(fd_in - p_w));
   CHECK(out.flows.sinks.gearbox == rel(gb_in - fd_in));
-  const motor_point mp = car.motor().run(w_m, t_m);
-  CHECK(p.motor_elec_W == rel(mp.electrical_W));
+  const motor_point mp = motor.run(w_m, t_m);
+  CHECK(p.drive.electrical_W == rel(mp.electrical_W));
   CHECK(out.motor_electrical_W == rel(mp.electrical_W));
   CHECK(out.flows.sinks.motor_loss == rel(mp.electrical_W - gb_in));
 
@@ -286,27 +295,26 @@ TEST_CASE("series: a steady 45 mph step of the default EV draws motor electrical
   for (std::size_t h = 1; h <= 5; ++h) {
     const double wh = v / 0.33 * 3.9 * ratios[h - 1] * 1.65;
     const double th = p_w / 0.95 / etas[h - 1] / wh;
-    if (wh > car.motor().max_speed() || th > car.motor().max_torque(wh)) continue;
+    if (wh > motor.max_speed() || th > motor.max_torque(wh)) continue;
     CAPTURE(h);
-    CHECK(car.motor().run(wh, th).electrical_W >= 0.97 * mp.electrical_W);
+    CHECK(motor.run(wh, th).electrical_W >= 0.97 * mp.electrical_W);
   }
 
-  // Bus: no engine (generator 0), demand = motor electrical + 500 W of accessories.
-  CHECK(p.generator_W == 0.0);
-  CHECK(p.engine_W == 0.0);
-  CHECK(p.fuel_W == 0.0);
+  // Bus: no source on it, demand = motor electrical + 500 W of accessories.
+  CHECK(out.flows.sources.fuel == 0.0);
+  CHECK(out.crank_W == 0.0);
   const double demand = mp.electrical_W + 500.0;
-  CHECK(p.battery_W == rel(demand));
+  CHECK(p.battery.terminal_W == rel(demand));
   CHECK(out.flows.sinks.accessories == 500.0);
   // Battery by the Rint quadratic at the previous SoC: Vc = (0.91 + 0.18·SoC)·324, R = 0.52.
   const double voc = (0.91 + 0.18 * soc_before) * 324.0;
   const double i = (voc - std::sqrt(voc * voc - 4.0 * 0.52 * demand)) / (2.0 * 0.52);
-  CHECK(p.battery_A == rel(i));
-  CHECK(p.battery_V == rel(voc - 0.52 * i));
+  CHECK(p.battery.current_A == rel(i));
+  CHECK(p.battery.voltage_V == rel(voc - 0.52 * i));
   CHECK(out.flows.sinks.battery_loss == rel(i * i * 0.52));
   CHECK(out.flows.stored.battery == rel(-i * voc));
   CHECK(s.battery.soc == rel(soc_before - i / 3600.0 / 13.0));
-  CHECK(p.soc == rel(s.battery.soc));
+  CHECK(p.battery.soc == rel(s.battery.soc));
   CHECK_FALSE(out.events.battery_power_limited);
   CHECK(out.events.unserved_W == 0.0);
   // The step closes its own balance: −Δstored(battery) = wheel + driveline + motor + accessories + battery loss.
@@ -341,10 +349,10 @@ TEST_CASE("series: the default rules switch the accessories off exactly where th
   const default_ev car = make_default_ev();
   const drive_cycle& ftp = thesis_cycles()[0];
   REQUIRE(key.size() == ftp.size());
-  series_state s = car.initial_state(ftp);
+  default_ev::state_type s = car.initial_state(ftp);
   std::size_t off = 0, mismatches = 0;
   for (std::size_t k = 0; k < ftp.size(); ++k) {
-    const series_output o = car.step(s, ftp, k);
+    const auto o = car.step(s, ftp, k);
     const double expected = key[k] != 0 ? 500.0 : 0.0;
     if (o.flows.sinks.accessories != expected) ++mismatches;
     if (key[k] == 0) ++off;

@@ -33,6 +33,10 @@
 
 #include "support/vehicles.hpp"
 
+#include <boost/hana/accessors.hpp>
+#include <boost/hana/for_each.hpp>
+#include <boost/hana/second.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -126,16 +130,42 @@ struct step_watch {
   double soc_min = INFINITY, soc_max = -INFINITY;
   double fuel_min_W = INFINITY;
   double positive_wheel_J = 0.0;
+  double sink_min_rel = INFINITY;  ///< smallest sink of any step, relative to that step's scale
 
   void begin(const drive_cycle&) noexcept {}
   template <class Out>
   void record(const drive_cycle& c, std::size_t, const Out& out) noexcept {
-    if constexpr (requires { out.point.soc; }) {
-      soc_min = std::min(soc_min, out.point.soc);
-      soc_max = std::max(soc_max, out.point.soc);
+    double wheel_W = 0.0;
+    if constexpr (requires { out.point.wheels; }) {  // a composition of parts
+      if constexpr (requires { out.point.battery.soc; }) {
+        soc_min = std::min(soc_min, out.point.battery.soc);
+        soc_max = std::max(soc_max, out.point.battery.soc);
+      }
+      wheel_W = out.point.wheels.wheel_W;
+    } else {
+      if constexpr (requires { out.point.soc; }) {
+        soc_min = std::min(soc_min, out.point.soc);
+        soc_max = std::max(soc_max, out.point.soc);
+      }
+      wheel_W = out.point.wheel_W;
     }
     fuel_min_W = std::min(fuel_min_W, out.flows.sources.fuel);
-    positive_wheel_J += std::max(0.0, out.point.wheel_W) * c.dt_s;
+    positive_wheel_J += std::max(0.0, wheel_W) * c.dt_s;
+    // The second law per account: no sink, core or a part's own, is negative.
+    const double scale = 1.0 + out.flows.total_sinks() + std::abs(out.flows.total_stored());
+    hevsim::detail::for_each_member(out.flows.sinks, [&](const char*, double v) {
+      sink_min_rel = std::min(sink_min_rel, v / scale);
+    });
+    if constexpr (requires { hevsim::detail::for_each_part_account(out, [](const char*, const char*, double) {}); })
+      boost::hana::for_each(out.parts, [&](const auto& book) {
+        using B = std::remove_cvref_t<decltype(book)>;
+        boost::hana::for_each(boost::hana::accessors<B>(), [&](auto acc) {
+          const auto& m = boost::hana::second(acc)(book);
+          using M = std::remove_cvref_t<decltype(m)>;
+          if constexpr (hevsim::detail::is_part_account<M>::value)
+            if constexpr (M::kind == hevsim::account_kind::sink) sink_min_rel = std::min(sink_min_rel, m.W / scale);
+        });
+      });
   }
   void finish(const run_result&) noexcept {}
 };
@@ -179,6 +209,11 @@ suite_tally check_random_vehicles(std::uint64_t seed, int cases, const vehicle_k
     const run_result r = simulate(pt, c, w);
     expect(r.balance_residual() < 1e-9, detail::concat("energy balance residual ", r.balance_residual()));
     expect(w.fuel_min_W >= 0.0 && r.fuel_J >= 0.0, detail::concat("negative fuel: ", w.fuel_min_W, " W"));
+    // The thesis rule sets book the original's energy-creating defects as negative losses (counted
+    // in energy_created); every other model books no negative loss on any step.
+    if (r.variant != "thesis")
+      expect(w.sink_min_rel >= -1e-12, detail::concat("a negative loss on some step: ", w.sink_min_rel,
+                                                      " of the step's scale"));
     if (has_pack) {
       const double lo = std::min(w.soc_min, r.final_soc), hi = std::max(w.soc_max, r.final_soc);
       expect(lo >= k.soc_min && hi <= k.soc_max,

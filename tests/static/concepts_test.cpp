@@ -16,9 +16,11 @@ static_assert(ColdStartModel<linear_cold_start> && ColdStartModel<no_cold_start>
 static_assert(Gearbox<manual_gearbox_5> && Gearbox<automatic_gearbox_4>);
 
 using thesis_car = conventional<map_engine<nearest_cell>, manual_gearbox_5, thesis_shift, thesis_conventional_rules>;
-using default_car = conventional<map_engine<linear_interp>, automatic_gearbox_4, hysteresis_shift,
-                                 physical_conventional_rules, no_cold_start, backward_difference_acceleration>;
+using default_car = conventional_vehicle<map_engine<linear_interp>, automatic_gearbox_4, hysteresis_shift,
+                                         no_cold_start, backward_difference_acceleration>;
 static_assert(Powertrain<thesis_car> && Powertrain<default_car>);
+static_assert(std::is_trivially_copyable_v<default_car::state_type>);
+static_assert(std::is_trivially_copyable_v<default_car::output_type>);
 
 // The per-step types stay trivially copyable: no hidden ownership on the hot path.
 static_assert(std::is_trivially_copyable_v<conventional_state>);

@@ -24,6 +24,7 @@ struct vehicle_data {
   hevsim::engine_map_data saturn = hevsim::io::load_engine_map(data_path("maps/advisor_fc_si95_saturn_1p9_dohc.json"));
   hevsim::engine_map_data prius = hevsim::io::load_engine_map(data_path("maps/advisor_fc_prius_jpn_1p5.json"));
   hevsim::motor_map_data uqm = hevsim::io::load_motor_map(data_path("maps/advisor_mc_pm32ev_uqm_sr218n.json"));
+  hevsim::motor_map_data uqm100 = hevsim::io::load_motor_map(data_path("maps/advisor_mc_pm100_uqm_powerphase100.json"));
   hevsim::motor_map_data prius_mg1 = [] {
     auto m = hevsim::io::load_motor_map(data_path("maps/advisor_gc_prius_jpn_mg1.json"));
     m.electrical_input_W.reset();  // lossless in the file: use the efficiency table (as the example)
@@ -75,29 +76,33 @@ struct vehicle_knobs {
 
 using namespace hevsim;
 
-using conv_manual_default = conventional<map_engine<linear_interp>, manual_gearbox_5, hysteresis_shift,
-                                         physical_conventional_rules>;
+using conv_manual_default = conventional_vehicle<map_engine<linear_interp>, manual_gearbox_5, hysteresis_shift>;
 using conv_manual_thesis = conventional<map_engine<nearest_cell>, manual_gearbox_5, thesis_shift,
                                         thesis_conventional_rules>;
-using conv_automatic_default = conventional<map_engine<linear_interp>, automatic_gearbox_4, hysteresis_shift,
-                                            physical_conventional_rules>;
-using conv_cvt_default =
-    conventional<map_engine<linear_interp>, pushbelt_cvt, best_efficiency_ratio, physical_conventional_rules>;
+using conv_automatic_default = conventional_vehicle<map_engine<linear_interp>, automatic_gearbox_4, hysteresis_shift>;
+using conv_cvt_default = conventional_vehicle<map_engine<linear_interp>, pushbelt_cvt, best_efficiency_ratio>;
 using conv_cvt_thesis =
     conventional<map_engine<nearest_cell>, pushbelt_cvt, thesis_cvt_ratio, thesis_conventional_rules>;
-using series_default = series<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, least_power_gear, thermostat,
-                              physical_series_rules>;
+using series_default = series_hybrid<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, least_power_gear>;
 using series_thesis = series<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift, thermostat,
                              thesis_series_rules>;
-using parallel_default = parallel<map_engine<linear_interp>, rint_battery, manual_gearbox_5, hysteresis_shift,
-                                  semi_load_following, physical_parallel_rules>;
+using parallel_default = parallel_hybrid<map_engine<linear_interp>, rint_battery, manual_gearbox_5, hysteresis_shift>;
 using parallel_thesis = parallel<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift,
                                  semi_load_following, thesis_parallel_rules>;
-using split_default =
-    power_split<map_engine<linear_interp>, map_motor, rint_battery, best_line_split, physical_power_split_rules>;
+using split_default = power_split_hybrid<map_engine<linear_interp>, map_motor, rint_battery>;
 using split_thesis = power_split<map_engine<nearest_cell>, fixed_efficiency_generator, thesis_battery,
                                  rules_own_control, thesis_power_split_rules>;
-using bev_default = battery_electric<rint_battery, manual_gearbox_5, least_power_gear, physical_series_rules>;
+using bev_default = electric_vehicle<rint_battery, manual_gearbox_5, least_power_gear>;
+/// A P2 parallel hybrid: 6-speed automatic, engine behind a disconnect clutch, motor on the gearbox input.
+using p2_default =
+    parts::composed<parts::wheels, parts::chain<parts::stepped_transmission<stepped_gearbox<6>, hysteresis_shift>>,
+                    parts::p2_drive<map_engine<linear_interp>>, parts::dc_bus<rint_battery, parts::bus_accessories>,
+                    parts::p2_control>;
+/// A two-motor series-parallel hybrid with a lock-up clutch.
+using two_motor_default =
+    parts::composed<parts::wheels, parts::chain<parts::stepped_transmission<stepped_gearbox<1>, least_power_gear>>,
+                    parts::two_motor_drive<map_engine<linear_interp>>, parts::dc_bus<rint_battery, parts::bus_accessories>,
+                    parts::two_motor_control<best_efficiency_line>>;
 
 namespace detail_vehicles {
 
@@ -150,10 +155,14 @@ template <class PT>
 PT make_conv_manual(const vehicle_knobs& k) {
   using namespace detail_vehicles;
   const engine_map_data d = scale_displacement(shared_vehicle_data().tdi, 1.9 * k.engine_scale);
-  typename PT::params p{"passat", k.body, k.accessory_W, {}, {}, {}};
-  if constexpr (std::is_same_v<decltype(p.shift), thesis_shift>) p.shift = thesis_manual_shift(d.torque_Nm.maxCoeff());
-  else p.shift.overspeed_rpm = top_rpm(d);
-  return PT(p, typename PT::engine_type(d, {idle}), manual(d.torque_Nm.maxCoeff(), k));
+  if constexpr (std::is_same_v<PT, conv_manual_default>) {
+    conventional_vehicle_params<hysteresis_shift> p{"passat", k.body, k.accessory_W, {}, {}};
+    p.shift.overspeed_rpm = top_rpm(d);
+    return make_conventional_vehicle(p, map_engine<linear_interp>(d, {idle}), manual(d.torque_Nm.maxCoeff(), k));
+  } else {
+    typename PT::params p{"passat", k.body, k.accessory_W, thesis_manual_shift(d.torque_Nm.maxCoeff()), {}, {}};
+    return PT(p, typename PT::engine_type(d, {idle}), manual(d.torque_Nm.maxCoeff(), k));
+  }
 }
 
 /// 1996 Chevrolet Lumina: 1500 kg, Cd 0.30, A 2.05 m², μ 0.0075, Saturn map at 3.4 L, 4-speed automatic.
@@ -162,11 +171,11 @@ inline vehicle_knobs lumina_knobs() { return {body(1500, 0.30, 2.05, 0.0075)}; }
 inline conv_automatic_default make_conv_automatic(const vehicle_knobs& k) {
   using namespace detail_vehicles;
   const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 3.4 * k.engine_scale);
-  conv_automatic_default::params p{"lumina", k.body, k.accessory_W, {}, {}, {}};
+  conventional_vehicle_params<hysteresis_shift> p{"lumina", k.body, k.accessory_W, {}, {}};
   p.shift.overspeed_rpm = top_rpm(d);
   automatic_gearbox_4 g = thesis_automatic_gearbox();
   g.final_drive_ratio *= k.final_drive_scale;
-  return {p, map_engine<linear_interp>(d, {idle}), g};
+  return make_conventional_vehicle(p, map_engine<linear_interp>(d, {idle}), g);
 }
 
 /// 1996 Saturn SL with the Subaru Justy push-belt CVT: 1300 kg, Cd 0.29, A 1.9 m², μ 0.0075.
@@ -175,8 +184,10 @@ inline vehicle_knobs saturn_knobs() { return {body(1300, 0.29, 1.9, 0.0075)}; }
 inline conv_cvt_default make_conv_cvt_default(const vehicle_knobs& k) {
   const map_engine<linear_interp> engine(scale_displacement(shared_vehicle_data().saturn, 1.9 * k.engine_scale),
                                          {detail_vehicles::idle});
-  return {{"saturn_cvt", k.body, k.accessory_W, best_efficiency_ratio(engine), {}, {}}, engine,
-          pushbelt_cvt(shared_vehicle_data().justy, {})};
+  return make_conventional_vehicle(
+      conventional_vehicle_params<best_efficiency_ratio>{"saturn_cvt", k.body, k.accessory_W,
+                                                         best_efficiency_ratio(engine), {}},
+      engine, pushbelt_cvt(shared_vehicle_data().justy, {}));
 }
 inline conv_cvt_thesis make_conv_cvt_thesis(const vehicle_knobs& k) {
   const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 1.9 * k.engine_scale);
@@ -201,10 +212,14 @@ PT make_series(const vehicle_knobs& k) {
   const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 1.6 * k.engine_scale);
   series_common common;
   common.initial_soc = k.initial_soc;
-  typename PT::params p{"futurecar97", k.body, k.accessory_W, common, {}, {}, {}, {}};
-  if constexpr (std::is_same_v<decltype(p.shift), thesis_shift>) p.shift = thesis_manual_shift(tmax);
-  else p.shift = least_power_gear{common.motor_ratio};
-  return PT(p, typename PT::engine_type(d, {idle}), motor, thesis_pack(0.52, k), manual(tmax, k));
+  if constexpr (std::is_same_v<PT, series_default>) {
+    const series_hybrid_params<least_power_gear> p{"futurecar97", k.body, k.accessory_W, common,
+                                                   least_power_gear{common.motor_ratio}, {}, {}};
+    return make_series_hybrid(p, map_engine<linear_interp>(d, {idle}), motor, thesis_pack(0.52, k), manual(tmax, k));
+  } else {
+    typename PT::params p{"futurecar97", k.body, k.accessory_W, common, thesis_manual_shift(tmax), {}, {}, {}};
+    return PT(p, typename PT::engine_type(d, {idle}), motor, thesis_pack(0.52, k), manual(tmax, k));
+  }
 }
 
 /// The FutureCar 1997 as a battery EV (no engine), with 27 Hawker Genesis 12 Ah modules.
@@ -216,11 +231,70 @@ inline vehicle_knobs bev_knobs() {
 
 inline bev_default make_bev(const vehicle_knobs& k) {
   using namespace detail_vehicles;
-  series_common common;
-  common.initial_soc = k.initial_soc;
+  const series_common common;
   const double tmax = shared_vehicle_data().uqm.torque_Nm.maxCoeff();
-  return {{"bev", k.body, k.accessory_W, common, least_power_gear{common.motor_ratio}, {}, {}, {}}, no_engine{},
-          uqm_motor(k), measured_pack(shared_vehicle_data().hawker, 27, k), manual(tmax, k)};
+  return make_electric_vehicle(electric_vehicle_params<least_power_gear>{"bev", k.body, k.accessory_W, common.motor_ratio, common.regen_limit_W, k.initial_soc,
+                                least_power_gear{common.motor_ratio}},
+                               uqm_motor(k), measured_pack(shared_vehicle_data().hawker, 27, k), manual(tmax, k));
+}
+
+/// The mid-size P2 and two-motor hybrids of examples/vehicles/composed_hybrids.hpp: 1650 kg, Cd 0.28,
+/// A 2.3 m², μ 0.008, r 0.32 m, 40 Prius NiMH modules, 500 W of accessories.
+inline vehicle_knobs midsize_hybrid_knobs() {
+  vehicle_knobs k{body(1650, 0.28, 2.3, 0.008, 0.32)};
+  k.initial_soc = 0.6;
+  return k;
+}
+
+/// The manager's SoC levels inside a random pack window.
+template <class Control>
+void fit_soc_levels(Control& c, const vehicle_knobs& k) {
+  c.soc_target = 0.5 * (k.soc_min + k.soc_max);
+  c.soc_low = k.soc_min + 0.25 * (c.soc_target - k.soc_min);
+  if constexpr (requires { c.soc_high; }) c.soc_high = k.soc_max - 0.25 * (k.soc_max - c.soc_target);
+}
+
+inline p2_default make_p2(const vehicle_knobs& k) {
+  using namespace detail_vehicles;
+  const map_engine<linear_interp> engine(scale_displacement(shared_vehicle_data().saturn, 2.0 * k.engine_scale), {idle});
+  const map_motor motor(scale_torque(shared_vehicle_data().uqm, 1.2 * k.motor_scale));
+  stepped_gearbox<6> gb;
+  gb.ratio = {4.15, 2.37, 1.56, 1.16, 0.86, 0.69};
+  gb.efficiency_slope.fill(0.0);
+  gb.efficiency_intercept.fill(0.97);
+  gb.final_drive_ratio = 3.2 * k.final_drive_scale;
+  gb.final_drive_efficiency = 0.98;
+  hysteresis_shift shift;
+  shift.overspeed_rpm = units::to_rpm(std::min(engine.max_speed(), motor.max_speed()));
+  parts::p2_control control;
+  fit_soc_levels(control, k);
+  return {{"p2", k.body, k.initial_soc},
+          parts::wheels{},
+          parts::chain(parts::stepped_transmission<stepped_gearbox<6>, hysteresis_shift>{gb, shift}),
+          parts::p2_drive<map_engine<linear_interp>>{engine, motor, 1.0, {}},
+          parts::dc_bus(measured_pack(shared_vehicle_data().nimh, 40, k), parts::bus_accessories{k.accessory_W}),
+          control};
+}
+
+inline two_motor_default make_two_motor(const vehicle_knobs& k) {
+  using namespace detail_vehicles;
+  const vehicle_data& v = shared_vehicle_data();
+  const map_engine<linear_interp> engine(scale_displacement(v.prius, 2.0 * k.engine_scale), {*v.prius.idle_speed_rad_s});
+  const map_motor mg1(scale_torque(v.prius_mg1, 2.0 / 1.5 * k.engine_scale));
+  const map_motor mg2(scale_torque(v.uqm100, k.motor_scale));
+  const double reduction = mg2.max_speed() * k.body.wheel_radius_m / (180.0 * units::kmh) * k.final_drive_scale;
+  const double mg2_at_100 = 100.0 * units::kmh / k.body.wheel_radius_m * reduction;
+  parts::two_motor_control<best_efficiency_line> control;
+  control.line = best_efficiency_line(engine);
+  fit_soc_levels(control, k);
+  return {{"two_motor", k.body, k.initial_soc},
+          parts::wheels{},
+          parts::chain(parts::stepped_transmission<stepped_gearbox<1>, least_power_gear>{
+              stepped_gearbox<1>{{1.0}, {0.0}, {0.97}, reduction, 1.0}, least_power_gear{1.0}}),
+          parts::two_motor_drive<map_engine<linear_interp>>{engine, mg1, mg2, 2000.0 * units::rpm / mg2_at_100, 1.0,
+                                                            engine.max_speed(), {}},
+          parts::dc_bus(measured_pack(v.nimh, 40, k), parts::bus_accessories{k.accessory_W}),
+          control};
 }
 
 /// 1998 WVU FutureCar (parallel): 1584 kg, Cd 0.31, A 2.05 m², μ 0.0065, Saturn map at 1.6 L, UQM motor;
@@ -235,14 +309,14 @@ PT make_parallel(const vehicle_knobs& k) {
   const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 1.6 * k.engine_scale);
   parallel_common common;
   common.initial_soc = k.initial_soc;
-  typename PT::params p{"futurecar98", k.body, k.accessory_W, common, {}, {}, {}, {}};
-  const typename PT::engine_type engine(d, {idle});
-  if constexpr (std::is_same_v<decltype(p.shift), thesis_shift>) {
-    p.shift = thesis_manual_shift(tmax);
-    return PT(p, engine, motor, thesis_pack(0.52, k), manual(tmax, k));
+  if constexpr (std::is_same_v<PT, parallel_thesis>) {
+    typename PT::params p{"futurecar98", k.body, k.accessory_W, common, thesis_manual_shift(tmax), {}, {}, {}};
+    return PT(p, map_engine<nearest_cell>(d, {idle}), motor, thesis_pack(0.52, k), manual(tmax, k));
   } else {
+    parallel_hybrid_params<hysteresis_shift> p{"futurecar98", k.body, k.accessory_W, common, {}, {}, {}};
     p.shift.overspeed_rpm = units::to_rpm(motor.max_speed()) / common.motor_ratio;  // keep the motor in its map
-    return PT(p, engine, motor, measured_pack(shared_vehicle_data().hawker, 27, k), manual(tmax, k));
+    return make_parallel_hybrid(p, map_engine<linear_interp>(d, {idle}), motor,
+                                measured_pack(shared_vehicle_data().hawker, 27, k), manual(tmax, k));
   }
 }
 
@@ -267,8 +341,9 @@ inline split_default make_split_default(const vehicle_knobs& k) {
   common.mg1_max_speed_rad_s = 5500.0 * units::rpm;
   best_line_split control;
   control.line = best_efficiency_line(engine);
-  return {{"prius_measured", k.body, k.accessory_W, common, control, {}, {}}, engine, map_motor(v.prius_mg1),
-          map_motor(scale_torque(v.prius_mg2, k.motor_scale)), detail_vehicles::measured_pack(v.nimh, 40, k)};
+  return make_power_split_hybrid(power_split_hybrid_params<>{"prius_measured", k.body, k.accessory_W, common, control, {}},
+                                 engine, map_motor(v.prius_mg1), map_motor(scale_torque(v.prius_mg2, k.motor_scale)),
+                                 detail_vehicles::measured_pack(v.nimh, 40, k));
 }
 
 /// 1997 Toyota Prius in the thesis configuration: 1200 kg, Cd 0.30, A 1.9 m², μ 0.0055, Saturn map at 1.5 L,

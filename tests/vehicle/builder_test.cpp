@@ -50,8 +50,8 @@ TEST_CASE("builder: a conventional car gets the rated power and a generic 6-spee
   REQUIRE(std::holds_alternative<conventional_car<6>>(b.powertrain));
   const auto& car = std::get<conventional_car<6>>(b.powertrain);
   const auto [p_ref, w_peak] = reference_peak("advisor_fc_si95_saturn_1p9_dohc.json");
-  CHECK(car.engine().max_torque(w_peak) * w_peak == doctest::Approx(120000.0));
-  CHECK(car.accessory_W() == 500.0);
+  CHECK(car.drive().engine.max_torque(w_peak) * w_peak == doctest::Approx(120000.0));
+  CHECK(car.drive().accessory_W == 500.0);
   CHECK(mentions(b, "accessories: 0.5 kW"));
   CHECK(mentions(b, "generic automatic ratios"));
   CHECK(mentions(b, "idle speed 800 rpm"));
@@ -59,7 +59,7 @@ TEST_CASE("builder: a conventional car gets the rated power and a generic 6-spee
   // Its top speed at 120 kW (P·η = F(V)·V) is far above 150 km/h, so top gear
   // is an overdrive: 2000 rpm at 100 km/h, wheel speed (100 / 3.6) / 0.3 m.
   CHECK(top_speed_mps(car.body(), 120000.0 * 0.94 * 0.97) > 150.0 / 3.6);
-  CHECK(car.gearbox().input_speed(6, 100.0 / 3.6 / 0.3) == doctest::Approx(2000.0 * units::rpm));
+  CHECK(car.shaft_part<0>().gearbox.input_speed(6, 100.0 / 3.6 / 0.3) == doctest::Approx(2000.0 * units::rpm));
   CHECK(mentions(b, "overdrive top gear"));
 }
 
@@ -76,7 +76,7 @@ TEST_CASE("builder: an engine vehicle slower than 150 km/h has top gear geared f
   const double v_top = top_speed_mps(car.body(), 25000.0 * 0.94 * 0.97);
   CHECK(v_top < 150.0 / 3.6);
   // Top gear (0.69) turns the peak-power speed at that top speed.
-  CHECK(car.gearbox().input_speed(6, v_top / 0.3) == doctest::Approx(w_peak));
+  CHECK(car.shaft_part<0>().gearbox.input_speed(6, v_top / 0.3) == doctest::Approx(w_peak));
 }
 
 TEST_CASE("builder: a power split gets a 30/78 planetary and control scaled to the engine and SoC window") {
@@ -87,24 +87,25 @@ TEST_CASE("builder: a power split gets a 30/78 planetary and control scaled to t
   const built_vehicle b = build_vehicle(s, data_dir);
   REQUIRE(std::holds_alternative<power_split_car>(b.powertrain));
   const auto& car = std::get<power_split_car>(b.powertrain);
-  const auto& cm = car.common();
-  CHECK(cm.planetary.sun_teeth == 30);
-  CHECK(cm.planetary.ring_teeth == 78);
-  CHECK(cm.final_drive_efficiency == 0.95);
+  const auto& split = car.drive();
+  const auto& fd = car.shaft_part<0>();
+  CHECK(split.planetary.sun_teeth == 30);
+  CHECK(split.planetary.ring_teeth == 78);
+  CHECK(fd.efficiency == 0.95);
   // MG2: the Prius MG2 map (top speed 6000 rpm) at 60 kW; final drive puts
   // 6000 rpm at the top speed 72 kW × 0.95 holds, capped at 180 km/h (50 m/s).
   const double v_top = std::min(top_speed_mps(car.body(), 72000.0 * 0.95), 50.0);
-  CHECK(car.motor().max_speed() == doctest::Approx(6000.0 * units::rpm));
-  CHECK(cm.final_drive_ratio * v_top / 0.3 == doctest::Approx(6000.0 * units::rpm));
+  CHECK(split.mg2.max_speed() == doctest::Approx(6000.0 * units::rpm));
+  CHECK(fd.ratio * v_top / 0.3 == doctest::Approx(6000.0 * units::rpm));
   // MG1: the Prius MG1 map with torque × (engine torque / Prius engine torque)
   // = 72 kW / the Prius map's peak power (both maps at their own speeds).
   const auto [p_prius, w_prius] = reference_peak("advisor_fc_prius_jpn_1p5.json");
   const auto mg1_file = io::load_motor_map(data_dir + "/maps/advisor_gc_prius_jpn_mg1.json");
-  CHECK(car.generator().max_torque(100.0) ==
+  CHECK(split.mg1.max_torque(100.0) ==
         doctest::Approx(map_motor(mg1_file).max_torque(100.0) * 72000.0 / p_prius));
   // Control: SoC levels at 1/2, 1/8 and 7/8 of the window 0.4-0.8; engine
   // thresholds 1/6 and 1/12 of 72 kW; correction starts at 0.6 and 0.7.
-  const auto& ctl = car.controller();
+  const auto& ctl = car.controller().rule;
   CHECK(ctl.soc_target == doctest::Approx(0.6));
   CHECK(ctl.soc_low == doctest::Approx(0.45));
   CHECK(ctl.soc_high == doctest::Approx(0.75));
@@ -125,10 +126,10 @@ TEST_CASE("builder: a displacement scales torque at constant BMEP and stretches 
   const auto& car = std::get<conventional_car<5>>(b.powertrain);
   const auto [p_ref, w_peak] = reference_peak("advisor_fc_ci67_vw_1p9_tdi.json");
   const double k_t = 2.0 / 1.9, k_w = 110000.0 / (p_ref * k_t);  // the TDI map is 1.9 L
-  CHECK(car.engine().max_torque(w_peak * k_w) * w_peak * k_w == doctest::Approx(110000.0));
-  CHECK(car.gearbox().final_drive_ratio == 3.4);
-  CHECK(car.gearbox().final_drive_efficiency == 0.98);
-  CHECK(car.accessory_W() == doctest::Approx(300.0));
+  CHECK(car.drive().engine.max_torque(w_peak * k_w) * w_peak * k_w == doctest::Approx(110000.0));
+  CHECK(car.shaft_part<0>().gearbox.final_drive_ratio == 3.4);
+  CHECK(car.shaft_part<0>().gearbox.final_drive_efficiency == 0.98);
+  CHECK(car.drive().accessory_W == doctest::Approx(300.0));
   CHECK_FALSE(mentions(b, "accessories:"));
   CHECK_FALSE(mentions(b, "final drive: ratio"));
 }
@@ -141,9 +142,9 @@ TEST_CASE("builder: a battery EV gets the rated motor power and pack energy") {
   const built_vehicle b = build_vehicle(s, data_dir);
   REQUIRE(std::holds_alternative<electric_car>(b.powertrain));
   const auto& ev = std::get<electric_car>(b.powertrain);
-  CHECK(ev.motor().max_speed() == doctest::Approx(10000.0 * units::rpm));
+  CHECK(ev.drive().machine.max_speed() == doctest::Approx(10000.0 * units::rpm));
   double peak = 0.0;
-  for (double w = 1.0; w <= ev.motor().max_speed(); w += 1.0) peak = std::max(peak, ev.motor().max_torque(w) * w);
+  for (double w = 1.0; w <= ev.drive().machine.max_speed(); w += 1.0) peak = std::max(peak, ev.drive().machine.max_torque(w) * w);
   CHECK(peak == doctest::Approx(150000.0).epsilon(1e-3));  // sampled every rad/s
   // 360 V / 7.2 V = 50 modules; 60 kWh / (50 × 7.2 V) = 166.67 A·h.
   CHECK(ev.battery().nominal_voltage() == doctest::Approx(360.0));
@@ -199,9 +200,10 @@ TEST_CASE("builder: with_built_vehicle hands f the concrete powertrain") {
                              .c_str());
   const int gears = with_built_vehicle(s, data_dir, [](const auto& pt, const built_vehicle& b) {
     CHECK_FALSE(b.assumptions.empty());
-    using PT = std::decay_t<decltype(pt)>;
-    if constexpr (requires { PT::gearbox_type::gear_count; })
-      return static_cast<int>(PT::gearbox_type::gear_count);
+    // Every built vehicle is a composition whose first shaft part is its gearbox (or final drive).
+    using G = std::decay_t<decltype(pt.template shaft_part<0>())>;
+    if constexpr (requires { G{}.gearbox; decltype(G{}.gearbox)::gear_count; })
+      return static_cast<int>(decltype(G{}.gearbox)::gear_count);
     else
       return 0;  // power split: no stepped gearbox
   });

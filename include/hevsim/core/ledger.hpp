@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace hevsim {
 
@@ -24,6 +25,22 @@ void for_each_member(S& s, F&& f) {
   boost::hana::for_each(boost::hana::accessors<std::remove_const_t<S>>(), [&](auto acc) {
     f(boost::hana::to<const char*>(boost::hana::first(acc)), boost::hana::second(acc)(s));
   });
+}
+/// Calls f(group, name, value) for every recorded signal of a step's
+/// operating point: a Hana struct of numbers (group ""), or a composite that
+/// provides `for_each_signal(f)` itself (a composed powertrain's point,
+/// grouped by part).
+template <class P, class F>
+void for_each_signal(const P& p, F&& f) {
+  if constexpr (requires { p.for_each_signal(f); }) {
+    p.for_each_signal(f);
+  } else {
+    for_each_member(p, [&](const char* n, const auto& v) { f("", n, static_cast<double>(v)); });
+  }
+}
+/// "group.name", or "name" for the ungrouped signals.
+inline std::string signal_name(const char* group, const char* name) {
+  return *group ? std::string(group) + "." + name : std::string(name);
 }
 template <class S>
 double sum_members(const S& s) noexcept {

@@ -18,6 +18,7 @@
 
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/error.hpp>
+#include <hevsim/core/part_ledger.hpp>
 #include <hevsim/core/recorder.hpp>
 #include <hevsim/core/results.hpp>
 
@@ -37,16 +38,18 @@ enum class limit_kind : std::uint8_t {
   engine_map_edge, ///< engine look-up outside its map, held at the edge
   motor_map_edge,  ///< motor look-up outside its map (or a thesis fallback)
   cvt_map_edge,    ///< CVT look-up outside its map, held at the edge
+  part_limit,      ///< a limit a part declared for itself (part_ledger.hpp), in its unit
 };
 
-inline constexpr std::size_t limit_kind_count = 12;
+inline constexpr std::size_t limit_kind_count = 13;
 
 /// Name of a limit, as messages print it.
 [[nodiscard]] constexpr const char* limit_name(limit_kind k) noexcept {
   constexpr const char* names[limit_kind_count] = {
       "trace missed",      "engine torque limit", "motor torque limit", "battery power limit",
       "SoC limit",         "engine speed limit",  "MG1 speed limit",    "MG2 speed limit",
-      "CVT ratio limit",   "engine map edge",     "motor map edge",     "CVT map edge"};
+      "CVT ratio limit",   "engine map edge",     "motor map edge",     "CVT map edge",
+      "part limit"};
   return names[static_cast<std::size_t>(k)];
 }
 
@@ -85,6 +88,7 @@ struct limit_hit {
   limit_kind kind;
   double size;       ///< in `unit`
   const char* unit;  ///< "W", "N·m" or "" (no size)
+  const char* part_event = nullptr;  ///< part_limit: the event's name in its part's book
 };
 
 /// The first limit of `which` that a step hit, in limit_kind order, or none.
@@ -122,8 +126,9 @@ class run_failed : public std::runtime_error {
  private:
   static std::string message(const drive_cycle& c, std::size_t step, const limit_hit& h) {
     const std::string size = *h.unit ? detail::concat(" by ", h.size, " ", h.unit) : std::string();
+    const std::string part = h.part_event ? detail::concat(" '", h.part_event, "'") : std::string();
     return detail::concat("run failed: cycle '", c.name, "' at t = ", c.dt_s * static_cast<double>(step), " s (step ",
-                          step, "): ", limit_name(h.kind), size);
+                          step, "): ", limit_name(h.kind), part, size);
   }
   double time_s_;
   std::size_t step_;
@@ -146,6 +151,12 @@ class fail_on_limits {
   void record(const drive_cycle& c, std::size_t k, const Out& out) {
     inner_.record(c, k, out);
     if (const std::optional<limit_hit> hit = first_limit(out.events, which_)) throw run_failed(c, k, *hit);
+    if constexpr (requires { detail::first_part_limit(out.parts, std::declval<double&>()); }) {
+      double excess = 0.0;
+      if (which_.contains(limit_kind::part_limit))
+        if (const char* name = detail::first_part_limit(out.parts, excess))
+          throw run_failed(c, k, limit_hit{limit_kind::part_limit, excess, "", name});
+    }
   }
   void finish(const run_result& r) { inner_.finish(r); }
 

@@ -20,6 +20,7 @@
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/ledger.hpp>
+#include <hevsim/core/part_ledger.hpp>
 
 namespace hevsim {
 
@@ -47,11 +48,13 @@ struct summary_recorder {
   template <class Out>
   void record(const drive_cycle&, std::size_t, const Out& out) {
     if (ranges.empty())
-      detail::for_each_member(out.point, [&](const char* name, const auto&) { ranges.push_back({name}); });
+      detail::for_each_signal(out.point, [&](const char* g, const char* name, double) {
+        ranges.push_back({detail::signal_name(g, name)});
+      });
     std::size_t i = 0;
-    detail::for_each_member(out.point, [&](const char*, const auto& v) {
-      ranges[i].min = std::min(ranges[i].min, static_cast<double>(v));
-      ranges[i].max = std::max(ranges[i].max, static_cast<double>(v));
+    detail::for_each_signal(out.point, [&](const char*, const char*, double v) {
+      ranges[i].min = std::min(ranges[i].min, v);
+      ranges[i].max = std::max(ranges[i].max, v);
       ++i;
     });
   }
@@ -75,22 +78,30 @@ struct trace_recorder {
   void record(const drive_cycle& c, std::size_t k, const Out& out) {
     if (columns.empty()) {
       columns = {"time_s", "speed_mps"};
-      detail::for_each_member(out.point, [&](const char* n, const auto&) { columns.emplace_back(n); });
+      detail::for_each_signal(out.point, [&](const char* g, const char* n, double) {
+        columns.push_back(detail::signal_name(g, n));
+      });
       auto add = [&](const char* group, const auto& s) {
         detail::for_each_member(s, [&](const char* n, const auto&) { columns.push_back(std::string(group) + n + "_W"); });
       };
       add("source_", out.flows.sources);
       add("sink_", out.flows.sinks);
       add("stored_", out.flows.stored);
+      if constexpr (requires { detail::for_each_part_account(out, [](const char*, const char*, double) {}); })
+        detail::for_each_part_account(out, [&](const char* part, const char* n, double) {
+          columns.push_back(std::string("part_") + part + "." + n + "_W");
+        });
       values.reserve(reserve_ * columns.size());
     }
     values.push_back(c.dt_s * static_cast<double>(k));
     values.push_back(c.speed_mps[k]);
     auto push = [&](const char*, const auto& v) { values.push_back(static_cast<double>(v)); };
-    detail::for_each_member(out.point, push);
+    detail::for_each_signal(out.point, [&](const char*, const char*, double v) { values.push_back(v); });
     detail::for_each_member(out.flows.sources, push);
     detail::for_each_member(out.flows.sinks, push);
     detail::for_each_member(out.flows.stored, push);
+    if constexpr (requires { detail::for_each_part_account(out, [](const char*, const char*, double) {}); })
+      detail::for_each_part_account(out, [&](const char*, const char*, double v) { values.push_back(v); });
     ++rows;
   }
   void finish(const run_result&) noexcept {}

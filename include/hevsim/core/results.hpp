@@ -10,26 +10,12 @@
 #include <limits>
 #include <string>
 
+#include <hevsim/core/counter.hpp>
 #include <hevsim/core/ledger.hpp>
+#include <hevsim/core/part_ledger.hpp>
 #include <hevsim/core/units.hpp>
 
 namespace hevsim {
-
-/// Counts how often a limit was hit: steps, seconds, the worst excess and
-/// the energy it cost (not delivered, or delivered from nowhere).
-struct limit_counter {
-  std::size_t steps = 0;
-  double seconds = 0.0;
-  double worst = 0.0;     ///< largest excess seen, in the unit of the limit (W, N·m, ...)
-  double energy_J = 0.0;  ///< energy involved, J (e.g. not delivered)
-
-  void hit(double excess, double dt_s, double energy_J_ = 0.0) noexcept {
-    ++steps;
-    seconds += dt_s;
-    worst = std::max(worst, excess);
-    energy_J += energy_J_;
-  }
-};
 
 /// What a powertrain step reports besides its flows: the limits it hit.
 /// Every flag left false and every number 0 means a clean step.
@@ -141,6 +127,7 @@ struct run_result {
   double final_soc = 0.0;             ///< hybrids and EVs: SoC at the end
   energy_ledger ledger{};
   run_counters counters{};
+  part_totals parts{};  ///< accounts and counters that parts declare for themselves (see part_ledger.hpp)
 
   [[nodiscard]] double distance_mi() const noexcept { return distance_m / conventions.mile_m; }
   /// Miles per gallon of gasoline equivalent (fuel energy only).
@@ -151,7 +138,19 @@ struct run_result {
   [[nodiscard]] double l_per_100km() const noexcept {
     return distance_m > 0.0 ? fuel_L / (distance_m / 1e5) : std::numeric_limits<double>::quiet_NaN();
   }
-  [[nodiscard]] double balance_residual() const noexcept { return ledger.relative_residual(); }
+  /// sources − sinks − Δstored over the core ledger and every part account, J.
+  [[nodiscard]] double residual() const noexcept {
+    return ledger.residual() + parts.total(account_kind::source) - parts.total(account_kind::sink) -
+           parts.total(account_kind::storage);
+  }
+  /// |residual()| relative to the largest of sources, sinks and |Δstored|.
+  [[nodiscard]] double balance_residual() const noexcept {
+    if (parts.accounts.empty()) return ledger.relative_residual();
+    const double src = ledger.total_sources() + parts.total(account_kind::source);
+    const double snk = ledger.total_sinks() + parts.total(account_kind::sink);
+    const double sto = ledger.total_stored() + parts.total(account_kind::storage);
+    return std::abs(residual()) / std::max({src, snk, std::abs(sto), 1e-300});
+  }
   /// Net electrical energy at the traction motor per mile, Wh/mi (the thesis's EV figure).
   [[nodiscard]] double motor_Wh_per_mi() const noexcept { return motor_electrical_J / 3600.0 / distance_mi(); }
   /// Battery chemical energy drawn per mile, Wh/mi.

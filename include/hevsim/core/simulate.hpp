@@ -7,10 +7,12 @@
 #include <concepts>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/ledger.hpp>
+#include <hevsim/core/part_ledger.hpp>
 #include <hevsim/core/recorder.hpp>
 #include <hevsim/core/results.hpp>
 
@@ -34,7 +36,30 @@ concept Powertrain = requires(const P& p, typename P::state_type& s, const drive
   { out.crank_W } -> std::convertible_to<double>;
 };
 
+/// A step output whose parts keep books of their own (see part_ledger.hpp):
+/// `parts` is a hana::tuple of books and `part_book_names()` names each.
+template <class Out>
+concept HasPartBooks = requires(const Out& out) {
+  out.parts;
+  { Out::part_book_names()[0] } -> std::convertible_to<const char*>;
+};
+
 namespace detail {
+struct no_part_sums {
+  template <class Names>
+  void write(const Names&, part_totals&) const noexcept {}
+};
+template <class Out>
+struct part_sums_for {
+  using type = no_part_sums;
+};
+template <HasPartBooks Out>
+struct part_sums_for<Out> {
+  using type = books_sums<std::remove_cvref_t<decltype(std::declval<const Out&>().parts)>>;
+};
+template <class Out>
+using part_sums_of = typename part_sums_for<Out>::type;
+
 /// The step loop of simulate(): returns the final state and writes the
 /// run's totals into `r`. Flattened (every call inside is inlined) so that the
 /// compiler sees the whole step at once, keeps the step output in registers
@@ -45,12 +70,14 @@ template <class P, class Recorder>
   typename P::state_type s = pt.initial_state(c);
   energy_ledger ledger{};
   run_counters counters{};
+  part_sums_of<typename P::output_type> part_sums{};
   double engine_output_J = 0.0, distance_m = 0.0, motor_electrical_J = 0.0;
   const double dt = c.dt_s;
   for (std::size_t k = 0; k < c.size(); ++k) {
     const typename P::output_type out = pt.step(s, c, k);
     ledger.add(out.flows, dt);
     counters.record(out.events, dt);
+    if constexpr (HasPartBooks<typename P::output_type>) part_sums.add(out.parts, dt);
     engine_output_J += std::max(0.0, out.crank_W) * dt;
     distance_m += c.speed_mps[k] * dt;
     if constexpr (requires { out.motor_electrical_W; }) motor_electrical_J += out.motor_electrical_W * dt;
@@ -58,6 +85,7 @@ template <class P, class Recorder>
   }
   r.ledger = ledger;
   r.counters = counters;
+  if constexpr (HasPartBooks<typename P::output_type>) part_sums.write(P::output_type::part_book_names(), r.parts);
   r.engine_output_J = engine_output_J;
   r.distance_m = distance_m;
   r.motor_electrical_J = motor_electrical_J;

@@ -9,11 +9,13 @@
 /// - `thesis_conventional_rules` reproduces the printed program (thesis §5.1,
 ///   thesis-model.md §4.1/§4.3/§5.1), defects included, so that its numbers
 ///   can be compared with the thesis's;
-/// - `physical_conventional_rules` (the hevsim default) books every loss
-///   where it happens: transmission loss = input − output power, no lag,
-///   idle and overrun fuel from the engine's own map with fuel cut-off and
-///   engine braking, clutch slip at launch, the full-load torque limit,
-///   the cycle's key-on signal and a cold start by engine running time.
+/// The hevsim default is not a rule set but a composition of parts,
+/// `conventional_vehicle` below: wheels and brakes → stepped gearbox (or
+/// push-belt CVT) with its shift schedule (ratio policy) → the engine drive
+/// (clutch, crankshaft accessories, full-load curve, fuel map with fuel
+/// cut-off and engine braking, cold start by running time), no bus. Every
+/// loss is booked where it happens (transmission loss = input − output
+/// power, no lag), with the cycle's key-on signal.
 #include <boost/hana/define_struct.hpp>
 
 #include <algorithm>
@@ -33,6 +35,9 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/units.hpp>
+#include <hevsim/parts/composed.hpp>
+#include <hevsim/parts/engine_drive.hpp>
+#include <hevsim/parts/transmission.hpp>
 
 namespace hevsim {
 
@@ -194,161 +199,6 @@ struct thesis_conventional_rules {
   }
 };
 
-/// The hevsim default: physical bookkeeping, no ad-hoc factors.
-struct physical_conventional_rules {
-  static constexpr const char* name = "default";
-  static constexpr reporting_units conventions{units::mile, units::gasoline_gallon_epa_J};
-
-  double stopped_wheel_speed = 1e-3;  ///< below this wheel speed (rad/s) the car is at rest
-
-  template <class PT>
-  conventional_output step(const PT& pt, conventional_state& s, const drive_cycle& c, std::size_t k) const noexcept {
-    conventional_output out;  // sets every point signal below
-    const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
-    const auto& eng = pt.engine();
-    const auto& gb = pt.gearbox();
-    const bool key = c.key_is_on(k);
-    const double acc = key ? pt.accessory_W() : 0.0;
-    const double p_w = d.wheel_W();
-    const double w_idle = eng.idle_speed();
-
-    double brakes = 0.0, unserved = 0.0, clutch = 0.0, loss_gb = 0.0, loss_fd = 0.0;
-    double w_in = 0.0, w_e = 0.0, shaft_W = 0.0;  // shaft_W: what the crankshaft must deliver
-    std::size_t gear = 1;
-    double shown_ratio = 1.0;
-    bool moving = d.wheel_speed >= stopped_wheel_speed;
-
-    // Gear or ratio, and the wheel power back to the transmission input with
-    // the losses booked where they occur (both directions of flow).
-    using T = typename PT::gearbox_type;
-    double eta_g = 1.0, eta_fd = 1.0, ratio = 0.0;
-    if (moving) {
-      if constexpr (Gearbox<T>) {
-        gear = pt.shift().select(gb, eng, shift_query{s.gear, d.wheel_speed, p_w, acc, s.since_shift_s, k});
-        w_in = gb.input_speed(gear, d.wheel_speed);
-        eta_g = gb.gear_efficiency(gear, w_in);
-        eta_fd = gb.final_drive_efficiency;
-      } else {
-        // The ratio policy sees the crankshaft power it must place; 0.9 is
-        // only its estimate of the CVT efficiency (the loss is solved below).
-        const auto choice = pt.shift().select(gb, d.wheel_speed, std::max(p_w, 0.0) / 0.9 + acc);
-        out.events.cvt_ratio_limited = choice.limited;
-        ratio = choice.ratio;
-        s.cvt.ratio = ratio;
-        w_in = gb.input_speed(ratio, d.wheel_speed);
-      }
-    }
-    if constexpr (Gearbox<T>) {
-      note_gear(s, gear, c.dt_s, out.events);
-      shown_ratio = static_cast<double>(gear);
-    } else {
-      shown_ratio = s.cvt.ratio;
-    }
-    const bool engaged = moving && w_in >= w_idle;  // below idle the clutch slips (drive) or opens (coast)
-
-    auto through_driveline = [&](double wheel_W) {
-      if constexpr (Gearbox<T>) {
-        const double fd_in = wheel_W >= 0.0 ? wheel_W / eta_fd : wheel_W * eta_fd;
-        const double gb_in = wheel_W >= 0.0 ? fd_in / eta_g : fd_in * eta_g;
-        loss_fd = fd_in - wheel_W;
-        loss_gb = gb_in - fd_in;
-        return gb_in;
-      } else {
-        const cvt_flow f = gb.solve(ratio, d.wheel_speed, wheel_W);
-        out.events.cvt_not_converged = out.events.cvt_not_converged || !f.converged;
-        out.events.cvt_map_outside = out.events.cvt_map_outside || f.outside_map;
-        loss_fd = 0.0;  // the CVT map includes its final drive
-        loss_gb = f.loss_W;
-        return f.input_W;
-      }
-    };
-
-    if (!key) {
-      // Engine off: nothing can drive; whatever must be absorbed is braked.
-      if (p_w > 0.0) unserved = p_w;
-      else brakes = -p_w;
-      w_e = 0.0;
-    } else if (!moving || (p_w < 0.0 && !engaged)) {
-      brakes = std::max(0.0, -p_w);  // at rest or coasting with the clutch open
-      w_e = w_idle;
-      shaft_W = acc;
-    } else if (p_w >= 0.0) {
-      const double gb_in = through_driveline(p_w);
-      if (engaged) {
-        w_e = w_in;
-        shaft_W = gb_in + acc;
-      } else {  // launch: the clutch slips with the engine at idle speed
-        const double t_clutch = gb_in / w_in;
-        w_e = w_idle;
-        clutch = t_clutch * (w_idle - w_in);
-        shaft_W = t_clutch * w_idle + acc;
-      }
-    } else {
-      // Overrun in gear: the engine (closed throttle) and the accessories
-      // absorb what they can; the brakes take the rest at the wheels.
-      w_e = w_in;
-      const double absorb_max = -eng.closed_throttle_torque(w_e) * w_e + acc;
-      double gb_in = through_driveline(p_w);
-      if (-gb_in > absorb_max) {
-        // Scale the wheel power back to what the engine absorbs (exact for a
-        // gearbox, whose losses are proportional; close for the CVT's map).
-        const double wheel_limit = p_w * absorb_max / -gb_in;
-        brakes = wheel_limit - p_w;
-        gb_in = through_driveline(wheel_limit);
-      }
-      shaft_W = gb_in + acc;
-    }
-
-    double torque = w_e > 0.0 ? shaft_W / w_e : 0.0;
-    if (w_e > 0.0) {
-      const double t_max = eng.max_torque(w_e);
-      if (torque > t_max) {  // full load: deliver what the engine can, count the rest
-        out.events.engine_torque_limited = true;
-        out.events.engine_torque_excess_Nm = torque - t_max;
-        unserved += (torque - t_max) * w_e;
-        torque = t_max;
-      }
-    }
-    const double crank = torque * w_e;
-    double p_f = 0.0;
-    if (w_e > 0.0) {
-      const engine_fuel ef = eng.fuel(w_e, torque);
-      p_f = ef.fuel_W;  // zero at or below the closed-throttle torque (fuel cut)
-      out.events.engine_map_extrapolated = ef.extrapolated && torque > 0.0;
-      out.events.engine_map_clamped = ef.outside_map;
-      if (c.cold_start) p_f *= pt.cold_start().factor(s.engine_run_s);
-      s.engine_run_s += c.dt_s;
-      out.events.engine_on = true;
-    }
-    out.events.unserved_W = unserved;
-    out.crank_W = crank;
-
-    auto& p = out.point;
-    p.accel_mps2 = d.accel_mps2;
-    p.wheel_W = p_w;
-    p.gear = shown_ratio;
-    p.gearbox_in_rad_s = w_in;
-    p.engine_rad_s = w_e;
-    p.engine_Nm = torque;
-    p.engine_W = crank;
-    p.fuel_W = p_f;
-    p.engine_efficiency = p_f > 0.0 ? crank / p_f : 0.0;
-    p.brakes_W = brakes;
-
-    auto& f = out.flows;
-    f.sources.fuel = p_f;
-    f.sources.unserved = unserved;
-    book_road_load(f, d);
-    f.sinks.brakes = brakes;
-    f.sinks.engine_loss = p_f - crank;
-    f.sinks.clutch = clutch;
-    f.sinks.gearbox = loss_gb;
-    f.sinks.final_drive = loss_fd;
-    f.sinks.accessories = acc;
-    return out;
-  }
-};
-
 /// A conventional vehicle as a type: engine model, transmission (stepped
 /// gearbox or CVT), shift schedule or ratio policy,
 /// rule set, cold-start model and acceleration scheme are all policies.
@@ -405,5 +255,49 @@ class conventional {
   Engine engine_;
   G gearbox_;
 };
+
+namespace detail {
+template <class G, class Shift>
+struct transmission_part {
+  using type = parts::stepped_transmission<G, Shift>;
+};
+template <class Shift>
+struct transmission_part<pushbelt_cvt, Shift> {
+  using type = parts::cvt_transmission<Shift>;
+};
+}  // namespace detail
+
+/// The default conventional vehicle as a composition of parts.
+template <class Engine, ConventionalTransmission G, class Shift, ColdStartModel ColdStart = linear_cold_start,
+          AccelerationScheme Accel = five_point_acceleration>
+using conventional_vehicle =
+    parts::composed<parts::wheels, parts::chain<typename detail::transmission_part<G, Shift>::type>,
+                    parts::engine_drive<Engine, ColdStart>, parts::no_bus, parts::no_control, Accel>;
+
+/// The numbers a `conventional_vehicle` is built from.
+template <class Shift, ColdStartModel ColdStart = linear_cold_start>
+struct conventional_vehicle_params {
+  std::string vehicle_id;
+  vehicle_body body;
+  double accessory_W = 500.0;  ///< on the crankshaft while the key is on, W; >= 0
+  Shift shift{};
+  ColdStart cold_start{};
+};
+
+/// Builds a `conventional_vehicle` part by part.
+/// @throws data_error if the body, gearbox or accessory load is out of range.
+template <AccelerationScheme Accel = five_point_acceleration, class Engine, ConventionalTransmission G, class Shift,
+          ColdStartModel ColdStart>
+[[nodiscard]] conventional_vehicle<Engine, G, Shift, ColdStart, Accel> make_conventional_vehicle(
+    const conventional_vehicle_params<Shift, ColdStart>& p, Engine engine, G gearbox) {
+  if constexpr (Gearbox<G>) gearbox.validate(units::to_rpm(engine.max_speed()));
+  using T = typename detail::transmission_part<G, Shift>::type;
+  return {{p.vehicle_id, p.body, 0.0},
+          parts::wheels{},
+          parts::chain<T>(T{gearbox, p.shift}),
+          parts::engine_drive<Engine, ColdStart>{std::move(engine), p.accessory_W, p.cold_start},
+          parts::no_bus{},
+          parts::no_control{}};
+}
 
 }  // namespace hevsim

@@ -10,11 +10,12 @@
 ///   transmission loss counted once (§9 item 3 corrected) and the battery
 ///   limited beyond its power limit (item 6); the clutch slip is not in the
 ///   balance, as in the original (its energy is reported beside it).
-/// - `physical_parallel_rules` (default): losses booked where they occur
-///   (gearbox input − output in both directions, clutch slip), engine
-///   torque at the current shaft speed within its full-load curve, idle
-///   fuel from the map, the motor's measured power map and envelope, the
-///   cycle's key-on signal and a cold start by running time.
+/// The default (physical) parallel hybrid is a composition of parts,
+/// `parallel_hybrid` below: wheels and brakes (regeneration limits) →
+/// stepped gearbox → the coupler drive (launch clutch, engine and motor on
+/// one shaft, the engine at the manager's power within its full-load curve,
+/// the motor taking the rest within its envelope) → the bus with the
+/// accessories and the battery; the thesis's semi-load-following manager.
 #include <boost/hana/define_struct.hpp>
 
 #include <algorithm>
@@ -36,6 +37,9 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/units.hpp>
+#include <hevsim/parts/composed.hpp>
+#include <hevsim/parts/coupler_drive.hpp>
+#include <hevsim/parts/transmission.hpp>
 #include <hevsim/powertrains/hybrid_base.hpp>
 
 namespace hevsim {
@@ -210,152 +214,6 @@ struct thesis_parallel_rules {
     return out;
   }
 };
-
-/// The hevsim default parallel rules.
-struct physical_parallel_rules {
-  static constexpr const char* name = "default";
-  static constexpr reporting_units conventions{units::mile, units::gasoline_gallon_epa_J};
-
-  double stopped_wheel_speed = 1e-3;
-
-  template <class PT>
-  parallel_output step(const PT& pt, parallel_state& s, const drive_cycle& c, std::size_t k) const noexcept {
-    parallel_output out;
-    const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
-    const auto& cm = pt.common();
-    const auto& gb = pt.gearbox();
-    const auto& eng = pt.engine();
-    const auto& mot = pt.motor();
-    const bool key = c.key_is_on(k);
-    const double acc = key ? pt.accessory_W() : 0.0;
-    const bool moving = d.wheel_speed >= stopped_wheel_speed;
-
-    double brakes = 0.0, unserved = 0.0, slip = 0.0, loss_gb = 0.0, loss_fd = 0.0;
-    const double p_w = detail::regen_limited(d.wheel_W(), d.speed_mps, cm, brakes);
-
-    // Gear and the driveline back to the gearbox input.
-    std::size_t gear = 1;
-    double w_in = 0.0, gb_in = 0.0;
-    if (moving) {
-      // The accessories hang on the bus, not on the shaft: the schedule sees none.
-      gear = pt.shift().select(gb, eng, shift_query{s.drive.gear, d.wheel_speed, p_w, 0.0, s.drive.since_shift_s, k});
-      w_in = gb.input_speed(gear, d.wheel_speed);
-      const double eta_g = gb.gear_efficiency(gear, w_in), eta_fd = gb.final_drive_efficiency;
-      const double fd_in = p_w >= 0.0 ? p_w / eta_fd : p_w * eta_fd;
-      gb_in = p_w >= 0.0 ? fd_in / eta_g : fd_in * eta_g;
-      loss_fd = fd_in - p_w;
-      loss_gb = gb_in - fd_in;
-    } else {
-      brakes += std::max(0.0, -p_w);
-    }
-    note_gear(s.drive, gear, c.dt_s, out.events);
-
-    // The clutch holds the shaft at its minimum speed and slips below it.
-    const double w_s = std::max(w_in, cm.min_shaft_speed_rad_s);
-    double shaft_W = gb_in;
-    if (moving && w_in < cm.min_shaft_speed_rad_s && gb_in > 0.0) {
-      const double t_clutch = gb_in / w_in;
-      shaft_W = t_clutch * w_s;
-      slip = shaft_W - gb_in;
-    } else if (!moving || w_in < cm.min_shaft_speed_rad_s) {
-      // At rest, or coasting with the clutch open: nothing crosses it.
-      if (gb_in < 0.0) brakes += -gb_in + loss_gb + loss_fd, loss_gb = loss_fd = 0.0;
-      shaft_W = 0.0;
-    }
-
-    // Engine command; the engine runs at the shaft speed within full load.
-    engine_command cmd = key ? pt.controller().decide(s.control, s.battery.soc, shaft_W, w_s)
-                             : engine_command{engine_mode::off, 0.0};
-    if (cmd.mode == engine_mode::last_cooldown) cmd.mode = engine_mode::off;
-    double t_e = 0.0;
-    if (cmd.mode == engine_mode::deliver) {
-      t_e = cmd.power_W / w_s;
-      const double t_max = eng.max_torque(w_s);
-      if (t_e > t_max) {
-        out.events.engine_torque_limited = true;
-        out.events.engine_torque_excess_Nm = t_e - t_max;
-        t_e = t_max;
-      }
-    }
-    double p_eng = t_e * w_s;
-
-    // The motor takes the rest, within its envelope: a drive shortfall is
-    // missed; a charge it cannot absorb first throttles the engine back,
-    // then goes to the brakes.
-    const double w_m = w_s * cm.motor_ratio;
-    double t_m = (shaft_W - p_eng) / w_m;
-    const double t_hi = mot.max_torque(w_m), t_lo = mot.min_torque(w_m);
-    if (t_m > t_hi) {
-      out.events.motor_torque_limited = true;
-      out.events.motor_torque_excess_Nm = t_m - t_hi;
-      unserved += (t_m - t_hi) * w_m;
-      t_m = t_hi;
-    } else if (t_m < t_lo) {
-      out.events.motor_torque_limited = true;
-      out.events.motor_torque_excess_Nm = t_lo - t_m;
-      double excess = (t_lo - t_m) * w_m;
-      const double cut = std::min(excess, p_eng);
-      p_eng -= cut;
-      t_e = p_eng / w_s;
-      excess -= cut;
-      brakes += excess;
-      t_m = t_lo;
-    }
-    // At rest with nothing to do the machine is stopped (no idle losses).
-    const bool motor_turning = moving || p_eng > 0.0 || t_m != 0.0;
-    const motor_point mp = motor_turning ? mot.run(w_m, t_m) : motor_point{0, 0, 0, 0, false, false};
-    out.events.motor_map_outside = mp.outside_map;
-
-    // Fuel.
-    double fuel = 0.0;
-    if (is_running(cmd.mode)) {
-      const engine_fuel ef = eng.fuel(w_s, t_e);
-      fuel = ef.fuel_W;
-      out.events.engine_map_clamped = ef.outside_map;
-      if (c.cold_start) fuel *= pt.cold_start().factor(s.engine_run_s);
-      s.engine_run_s += c.dt_s;
-    }
-    s.engine_speed = is_running(cmd.mode) ? w_s : 0.0;
-
-    book_bus(pt.battery(), s.battery, mp.electrical_W, acc, 0.0, c.dt_s, out);
-    pt.controller().update(s.control, s.battery.soc);
-    out.flows.sources.unserved += unserved;
-    out.events.unserved_W = out.flows.sources.unserved;
-
-    out.events.engine_on = is_running(cmd.mode);
-    out.crank_W = p_eng;
-    out.motor_electrical_W = mp.electrical_W;
-    auto& p = out.point;
-    p.accel_mps2 = d.accel_mps2;
-    p.wheel_W = d.wheel_W();
-    p.gear = static_cast<double>(gear);
-    p.shaft_rad_s = w_s;
-    p.gearbox_in_rad_s = w_in;
-    p.engine_mode = static_cast<double>(cmd.mode);
-    p.engine_Nm = t_e;
-    p.engine_W = p_eng;
-    p.fuel_W = fuel;
-    p.motor_rad_s = w_m;
-    p.motor_Nm = t_m;
-    p.motor_elec_W = mp.electrical_W;
-    p.motor_efficiency = mp.efficiency;
-    p.clutch_slip_W = slip;
-    p.brakes_W = brakes;
-
-    auto& f = out.flows;
-    f.sources.fuel = fuel;
-    book_road_load(f, d);
-    f.sinks.brakes += brakes;
-    f.sinks.engine_loss = fuel - p_eng;
-    f.sinks.clutch = slip;
-    f.sinks.gearbox = loss_gb;
-    f.sinks.final_drive = loss_fd;
-    f.sinks.motor_loss = mp.electrical_W - mp.mechanical_W;
-    f.sinks.accessories = acc;
-    return out;
-  }
-};
-
 /// Parameters of a parallel powertrain.
 template <class Shift, class Controller, class Rules, class ColdStart>
 struct parallel_params {
@@ -413,5 +271,43 @@ class parallel : public detail::hybrid_base<parallel<Engine, B, G, Shift, Contro
   map_motor motor_;
   G gearbox_;
 };
+
+/// The default parallel hybrid as a composition of parts.
+template <class Engine, Battery B, Gearbox G, class Shift, class Rule = semi_load_following,
+          ColdStartModel ColdStart = linear_cold_start, AccelerationScheme Accel = five_point_acceleration>
+using parallel_hybrid =
+    parts::composed<parts::wheels, parts::chain<parts::stepped_transmission<G, Shift>>,
+                    parts::coupler_drive<Engine, map_motor, ColdStart>, parts::dc_bus<B, parts::bus_accessories>,
+                    parts::load_following_control<Rule>, Accel>;
+
+/// The numbers a `parallel_hybrid` is built from: those of a `parallel`,
+/// less the rule set.
+template <class Shift, class Rule = semi_load_following, ColdStartModel ColdStart = linear_cold_start>
+struct parallel_hybrid_params {
+  std::string vehicle_id;
+  vehicle_body body;
+  double accessory_W = 500.0;  ///< on the electric bus, W; >= 0
+  parallel_common common{};
+  Shift shift{};
+  Rule controller{};
+  ColdStart cold_start{};
+};
+
+/// Builds a `parallel_hybrid` part by part.
+/// @throws data_error if a parameter is out of range.
+template <AccelerationScheme Accel = five_point_acceleration, class Engine, Battery B, Gearbox G, class Shift,
+          class Rule, ColdStartModel ColdStart>
+[[nodiscard]] parallel_hybrid<Engine, B, G, Shift, Rule, ColdStart, Accel> make_parallel_hybrid(
+    const parallel_hybrid_params<Shift, Rule, ColdStart>& p, Engine engine, map_motor motor, B battery, G gearbox) {
+  const parallel_common& cm = p.common;
+  gearbox.validate(units::to_rpm(motor.max_speed()));
+  return {{p.vehicle_id, p.body, cm.initial_soc},
+          parts::wheels{cm.regen_limit_W, 1e-3, cm.regen_min_speed_mps},
+          parts::chain(parts::stepped_transmission<G, Shift>{gearbox, p.shift}),
+          parts::coupler_drive<Engine, map_motor, ColdStart>{std::move(engine), std::move(motor), cm.motor_ratio,
+                                                             cm.min_shaft_speed_rad_s, p.cold_start},
+          parts::dc_bus(std::move(battery), parts::bus_accessories{p.accessory_W}),
+          parts::load_following_control<Rule>{p.controller}};
+}
 
 }  // namespace hevsim

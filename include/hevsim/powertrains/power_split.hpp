@@ -13,15 +13,19 @@
 ///   that create energy (the differential efficiency divides the demand in
 ///   both directions; the generator efficiency multiplies its power when
 ///   it motors), books them as negative losses and counts them.
-/// - `physical_power_split_rules` (default): measured MG1 and MG2 maps and
-///   envelopes, the engine on its best-efficiency line within the speed
-///   limits of engine and MG1, losses booked where they occur.
+/// The default (physical) power split is a composition of parts,
+/// `power_split_hybrid` below: wheels and brakes → final drive → the
+/// planetary drive (engine on the carrier on its best-efficiency line within
+/// the engine's and MG1's speed windows, measured MG1 and MG2 maps and
+/// envelopes) → the bus with the accessories and the battery, under
+/// `best_line_control`.
 #include <boost/hana/define_struct.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -37,6 +41,9 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/units.hpp>
+#include <hevsim/parts/composed.hpp>
+#include <hevsim/parts/planetary_drive.hpp>
+#include <hevsim/parts/transmission.hpp>
 #include <hevsim/powertrains/hybrid_base.hpp>
 
 namespace hevsim {
@@ -263,156 +270,6 @@ struct best_line_split {
   double min_switch_s = 5.0;          ///< least time between starts and stops
 };
 
-/// The hevsim default power-split rules (measured parts).
-struct physical_power_split_rules {
-  static constexpr const char* name = "default";
-  static constexpr reporting_units conventions{units::mile, units::gasoline_gallon_epa_J};
-
-  template <class PT>
-  power_split_output step(const PT& pt, power_split_state& s, const drive_cycle& c, std::size_t k) const noexcept {
-    power_split_output out;
-    const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
-    const auto& cm = pt.common();
-    const auto& pg = cm.planetary;
-    const auto& ctl = pt.controller();
-    const auto& eng = pt.engine();
-    const auto& mg1 = pt.generator();
-    const auto& mg2 = pt.motor();
-    const bool key = c.key_is_on(k);
-    const double acc = key ? pt.accessory_W() : 0.0;
-
-    // Ring demand through the final drive, losses in the right direction.
-    const double p_w = d.wheel_W();
-    const double w_r = cm.final_drive_ratio * d.wheel_speed;
-    const double eta_fd = cm.final_drive_efficiency;
-    const double p_ring = p_w >= 0.0 ? p_w / eta_fd : p_w * eta_fd;
-    const bool moving = w_r > 1e-6;
-
-    // Engine on/off with hysteresis and a minimum time between switches.
-    const double charge = ctl.charge_gain_W * (ctl.soc_target - s.battery.soc);
-    const double request = std::max(p_ring, 0.0) + acc + charge;
-    s.since_switch_s += c.dt_s;
-    bool want = s.engine_on;
-    if (!key) {
-      want = false;
-    } else if (s.battery.soc < ctl.soc_low) {
-      want = true;
-    } else if (std::abs(pg.sun_speed(0.0, w_r)) > cm.mg1_max_speed_rad_s) {
-      want = true;  // at this speed a stopped engine would over-speed MG1
-    } else if (!s.engine_on) {
-      want = request > ctl.engine_on_W && d.speed_mps >= ctl.launch_speed_mps;
-    } else {
-      want = !(request < ctl.engine_off_W || s.battery.soc > ctl.soc_high || !moving);
-    }
-    const bool forced = !key || s.battery.soc < ctl.soc_low || std::abs(pg.sun_speed(0.0, w_r)) > cm.mg1_max_speed_rad_s;
-    if (want != s.engine_on && (s.since_switch_s >= ctl.min_switch_s || forced)) {
-      s.engine_on = want;
-      s.since_switch_s = 0.0;
-    }
-
-    // Engine point on the best-efficiency line within the limits of the
-    // engine and MG1 (speed) and MG1 (torque).
-    double w_e = 0.0, t_e = 0.0;
-    if (s.engine_on) {
-      const double p_req = std::clamp(request, ctl.engine_off_W, ctl.line.max_power_W());
-      w_e = std::clamp(ctl.line.speed_for(p_req), eng.idle_speed(), cm.engine_max_speed_rad_s);
-      // |ωs| <= limit: ωe within [(Nr ωr − Ns ωs_max)/(Ns+Nr), (Nr ωr + Ns ωs_max)/(Ns+Nr)].
-      const double lo = pg.carrier_speed(-cm.mg1_max_speed_rad_s, w_r), hi = pg.carrier_speed(cm.mg1_max_speed_rad_s, w_r);
-      const double w_lo = std::max(lo, eng.idle_speed()), w_hi = std::min(hi, cm.engine_max_speed_rad_s);
-      // If the two windows do not overlap (extreme vehicle speeds) no speed
-      // keeps both machines in range: hold the engine's own limit and let the
-      // MG1 violation be counted.
-      w_e = w_lo <= w_hi ? std::clamp(w_e, w_lo, w_hi) : std::min(w_lo, cm.engine_max_speed_rad_s);
-      t_e = std::min(p_req / w_e, eng.max_torque(w_e));
-      // MG1 must react Ts = −Te·Ns/(Ns+Nr) within its envelope.
-      const double w_s0 = pg.sun_speed(w_e, w_r);
-      const double ts_limit = std::min(mg1.max_torque(w_s0), -mg1.min_torque(w_s0));
-      t_e = std::min(t_e, ts_limit * (pg.ns() + pg.nr()) / pg.ns());
-    }
-    const double w_s = pg.sun_speed(w_e, w_r);
-    const auto split = pg.split(t_e);
-    const double p_eng = t_e * w_e;
-
-    // MG2 takes the rest of the ring torque, within its envelope.
-    double brakes = 0.0, unserved = 0.0;
-    double t_m = moving ? p_ring / w_r + split.ring_Nm : 0.0;
-    if (!moving && p_w < 0.0) brakes += -p_w;
-    if (moving) {
-      const double t_hi = mg2.max_torque(w_r), t_lo = mg2.min_torque(w_r);
-      if (t_m > t_hi) {
-        out.events.motor_torque_limited = true;
-        out.events.motor_torque_excess_Nm = t_m - t_hi;
-        unserved += (t_m - t_hi) * w_r;
-        t_m = t_hi;
-      } else if (t_m < t_lo) {
-        out.events.motor_torque_limited = true;
-        out.events.motor_torque_excess_Nm = t_lo - t_m;
-        brakes += (t_lo - t_m) * w_r;
-        t_m = t_lo;
-      }
-    }
-    const motor_point m2 = moving ? mg2.run(w_r, t_m) : motor_point{0, 0, 0, 0, false, false};
-    const motor_point m1 = s.engine_on ? mg1.run(w_s, split.sun_Nm) : motor_point{0, 0, 0, 0, false, false};
-    out.events.motor_map_outside = m2.outside_map || m1.outside_map;
-
-    double fuel = 0.0;
-    if (s.engine_on) {
-      const engine_fuel ef = eng.fuel(w_e, t_e);
-      fuel = ef.fuel_W;
-      out.events.engine_map_clamped = ef.outside_map;
-      if (c.cold_start) fuel *= pt.cold_start().factor(s.engine_run_s);
-      s.engine_run_s += c.dt_s;
-    }
-
-    const battery_output b =
-        book_bus(pt.battery(), s.battery, m2.electrical_W + m1.electrical_W, acc, 0.0, c.dt_s, out);
-    out.flows.sources.unserved += unserved;
-    out.events.unserved_W = out.flows.sources.unserved;
-
-    const split_mode mode = !s.engine_on ? split_mode::zev
-                            : b.terminal_W > 0.0 ? split_mode::battery_assist
-                                                 : split_mode::load_levelling;
-    out.point.mode = static_cast<double>(mode);
-    out.events.split_mode = static_cast<int>(mode);
-    out.events.engine_on = s.engine_on;
-    out.events.engine_speed_violation = s.engine_on && (w_e > cm.engine_max_speed_rad_s || w_e < eng.idle_speed());
-    out.events.mg1_speed_violation = std::abs(w_s) > cm.mg1_max_speed_rad_s * (1.0 + 1e-9);  // held exactly at the limit is not over it
-    out.events.mg2_speed_violation = w_r > mg2.max_speed();
-    out.crank_W = p_eng;
-    out.motor_electrical_W = m2.electrical_W + m1.electrical_W;
-
-    auto& p = out.point;
-    p.accel_mps2 = d.accel_mps2;
-    p.wheel_W = p_w;
-    p.engine_rad_s = w_e;
-    p.engine_Nm = t_e;
-    p.engine_W = p_eng;
-    p.fuel_W = fuel;
-    p.mg1_rad_s = w_s;
-    p.mg1_Nm = split.sun_Nm;
-    p.mg1_elec_W = m1.electrical_W;
-    p.mg2_rad_s = w_r;
-    p.mg2_Nm = t_m;
-    p.mg2_elec_W = m2.electrical_W;
-    p.brakes_W = brakes;
-    p.planetary_check_W = split.sun_Nm * w_s + t_e * w_e + split.ring_Nm * w_r - pg.loss_W(t_e, w_e, w_r);
-    HEVSIM_ASSERT(std::abs(p.planetary_check_W) <= 1e-9 * (1.0 + std::abs(p.engine_W) + std::abs(p.mg1_Nm * p.mg1_rad_s)),
-                  "planetary power balance Ps + Pc + Pr = loss");
-
-    auto& f = out.flows;
-    f.sources.fuel = fuel;
-    book_road_load(f, d);
-    f.sinks.brakes += brakes;
-    f.sinks.engine_loss = fuel - p_eng;
-    f.sinks.final_drive = moving ? p_ring - p_w : 0.0;
-    f.sinks.gearbox = pg.loss_W(t_e, w_e, w_r);
-    f.sinks.generator_loss = m1.electrical_W - m1.mechanical_W;
-    f.sinks.motor_loss = m2.electrical_W - m2.mechanical_W;
-    f.sinks.accessories = acc;
-    return out;
-  }
-};
-
 /// Parameters of a power-split powertrain.
 template <class Controller, class Rules, class ColdStart>
 struct power_split_params {
@@ -469,5 +326,42 @@ class power_split
   Generator mg1_;
   map_motor mg2_;
 };
+
+/// The default power split as a composition of parts.
+template <class Engine, class Generator, Battery B, ColdStartModel ColdStart = linear_cold_start,
+          AccelerationScheme Accel = five_point_acceleration>
+using power_split_hybrid =
+    parts::composed<parts::wheels, parts::chain<parts::final_drive>,
+                    parts::planetary_drive<Engine, Generator, map_motor, ColdStart>,
+                    parts::dc_bus<B, parts::bus_accessories>, parts::best_line_control<best_line_split>, Accel>;
+
+/// The numbers a `power_split_hybrid` is built from.
+template <ColdStartModel ColdStart = linear_cold_start>
+struct power_split_hybrid_params {
+  std::string vehicle_id;
+  vehicle_body body;
+  double accessory_W = 500.0;  ///< on the bus, W; >= 0
+  power_split_common common{};
+  best_line_split controller{};
+  ColdStart cold_start{};
+};
+
+/// Builds a `power_split_hybrid` part by part.
+/// @throws data_error if a parameter is out of range.
+template <AccelerationScheme Accel = five_point_acceleration, class Engine, class Generator, Battery B,
+          ColdStartModel ColdStart>
+[[nodiscard]] power_split_hybrid<Engine, Generator, B, ColdStart, Accel> make_power_split_hybrid(
+    const power_split_hybrid_params<ColdStart>& p, Engine engine, Generator mg1, map_motor mg2, B battery) {
+  const power_split_common& cm = p.common;
+  // At rest means a ring speed below 1e-6 rad/s.
+  return {{p.vehicle_id, p.body, cm.initial_soc},
+          parts::wheels{std::numeric_limits<double>::infinity(), 1e-6 / cm.final_drive_ratio},
+          parts::chain(parts::final_drive{cm.final_drive_ratio, cm.final_drive_efficiency}),
+          parts::planetary_drive<Engine, Generator, map_motor, ColdStart>{
+              std::move(engine), std::move(mg1), std::move(mg2), cm.planetary, cm.engine_max_speed_rad_s,
+              cm.mg1_max_speed_rad_s, p.cold_start},
+          parts::dc_bus(std::move(battery), parts::bus_accessories{p.accessory_W}),
+          parts::best_line_control<best_line_split>{p.controller}};
+}
 
 }  // namespace hevsim

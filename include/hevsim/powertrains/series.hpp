@@ -9,11 +9,12 @@
 ///   gearbox chosen from |Pt| on the motor's map, motor electrical power
 ///   Pm + |Pm|(1 − η) with the thesis look-up, engine speed following the
 ///   battery voltage, 3000 W idle fuel, hard-coded soak and cold start.
-/// - `physical_series_rules` (default): the measured motor power map with
-///   its torque envelope, the gear from the Shift policy (least_power_gear:
-///   the gear that draws the least electrical power),
-///   the engine at its set point with fuel from its map (idle from the
-///   Willans line), the cycle's key-on signal, cold start by running time.
+/// The default (physical) series hybrid is not a rule set but a composition
+/// of parts, `series_hybrid` below: wheels and brakes → stepped gearbox with
+/// its final drive and shift policy (least_power_gear: the gear that draws
+/// the least electrical power) → the motor ratio → the measured motor map
+/// within its torque envelope → the bus with the accessories, an
+/// engine-generator set under the thermostat, and the battery.
 #include <boost/hana/define_struct.hpp>
 
 #include <algorithm>
@@ -35,6 +36,10 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/units.hpp>
+#include <hevsim/parts/composed.hpp>
+#include <hevsim/parts/electric_machine.hpp>
+#include <hevsim/parts/genset.hpp>
+#include <hevsim/parts/transmission.hpp>
 #include <hevsim/powertrains/hybrid_base.hpp>
 
 namespace hevsim {
@@ -199,143 +204,6 @@ struct thesis_series_rules {
   }
 };
 
-/// The hevsim default series rules.
-struct physical_series_rules {
-  static constexpr const char* name = "default";
-  static constexpr reporting_units conventions{units::mile, units::gasoline_gallon_epa_J};
-
-  double stopped_wheel_speed = 1e-3;
-
-  template <class PT>
-  series_output step(const PT& pt, series_state& s, const drive_cycle& c, std::size_t k) const noexcept {
-    series_output out;  // every point signal is set below (four of them by book_bus)
-    const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
-    const auto& cm = pt.common();
-    const auto& gb = pt.gearbox();
-    const auto& mot = pt.motor();
-    const bool key = c.key_is_on(k);
-    const double acc = key ? pt.accessory_W() : 0.0;
-    const bool moving = d.wheel_speed >= stopped_wheel_speed;
-
-    // Wheel demand; friction brakes take what regeneration may not.
-    double p_w = d.wheel_W();
-    double brakes = 0.0, unserved = 0.0;
-    if (p_w < -cm.regen_limit_W) {
-      brakes = -p_w - cm.regen_limit_W;
-      p_w = -cm.regen_limit_W;
-    }
-
-    // Motor shaft demand in a gear; losses booked where they occur.
-    struct drive {
-      double w_m, t_m, gb_loss, fd_loss;
-    };
-    auto drive_in = [&](std::size_t g, double wheel_W) {
-      const double w_in = gb.input_speed(g, d.wheel_speed);
-      const double eta_g = gb.gear_efficiency(g, w_in), eta_fd = gb.final_drive_efficiency;
-      const double fd_in = wheel_W >= 0.0 ? wheel_W / eta_fd : wheel_W * eta_fd;
-      const double gb_in = wheel_W >= 0.0 ? fd_in / eta_g : fd_in * eta_g;
-      const double w_m = w_in * cm.motor_ratio;
-      return drive{w_m, gb_in / w_m, gb_in - fd_in, fd_in - wheel_W};
-    };
-
-    std::size_t gear = s.drive.gear;
-    drive dr{0, 0, 0, 0};
-    motor_point mp{0, 0, 0, 0, false, false};
-    if (!moving) {
-      gear = 1;
-      brakes += std::max(0.0, -p_w);
-    } else {
-      gear = pt.shift().select(gb, mot, shift_query{s.drive.gear, d.wheel_speed, p_w, 0.0, s.drive.since_shift_s, k});
-      dr = drive_in(gear, p_w);
-      // Torque envelope: beyond it the motor delivers its limit, the rest is
-      // missed (driving) or braked (regenerating).
-      const double t_hi = mot.max_torque(dr.w_m), t_lo = mot.min_torque(dr.w_m);
-      if (dr.t_m > t_hi) {
-        out.events.motor_torque_limited = true;
-        out.events.motor_torque_excess_Nm = dr.t_m - t_hi;
-        unserved += (dr.t_m - t_hi) * dr.w_m;
-        dr.t_m = t_hi;
-      } else if (dr.t_m < t_lo) {
-        out.events.motor_torque_limited = true;
-        out.events.motor_torque_excess_Nm = t_lo - dr.t_m;
-        brakes += (t_lo - dr.t_m) * dr.w_m;
-        dr.t_m = t_lo;
-      }
-      mp = mot.run(dr.w_m, dr.t_m);
-      out.events.motor_map_outside = mp.outside_map;
-    }
-    note_gear(s.drive, gear, c.dt_s, out.events);
-
-    // Engine: thermostat on the previous SoC; idle fuel from the map.
-    engine_mode mode = key ? pt.controller().decide(s.engine, s.battery.soc) : engine_mode::off;
-    if (mode == engine_mode::last_cooldown) mode = engine_mode::off;
-    double w_e = 0.0, t_e = 0.0, fuel = 0.0;
-    const auto& eng = pt.engine();
-    if (mode == engine_mode::idle) {
-      w_e = eng.idle_speed();
-      fuel = eng.fuel(w_e, 0.0).fuel_W;
-    } else if (mode == engine_mode::deliver) {
-      w_e = cm.engine_speed_rad_s;
-      t_e = cm.engine_power_W / w_e;
-      const double t_max = eng.max_torque(w_e);
-      if (t_e > t_max) {
-        out.events.engine_torque_limited = true;
-        out.events.engine_torque_excess_Nm = t_e - t_max;
-        t_e = t_max;
-      }
-      const engine_fuel ef = eng.fuel(w_e, t_e);
-      fuel = ef.fuel_W;
-      out.events.engine_map_clamped = ef.outside_map;
-    }
-    if (is_running(mode)) {
-      if (c.cold_start) fuel *= pt.cold_start().factor(s.engine_run_s);
-      s.engine_run_s += c.dt_s;
-    }
-    const double p_eng = t_e * w_e;
-    const double gen_e = p_eng * cm.generator.efficiency();
-
-    const battery_output b = book_bus(pt.battery(), s.battery, mp.electrical_W, acc, gen_e, c.dt_s, out);
-    s.battery_V = b.terminal_V;
-    out.flows.sources.unserved += unserved;
-    out.events.unserved_W = out.flows.sources.unserved;
-
-    out.events.engine_on = is_running(mode);
-    out.crank_W = p_eng;
-    out.motor_electrical_W = mp.electrical_W;
-    auto& p = out.point;
-    p.accel_mps2 = d.accel_mps2;
-    p.wheel_W = d.wheel_W();
-    p.gear = static_cast<double>(gear);
-    p.motor_rad_s = dr.w_m;
-    p.motor_Nm = dr.t_m;
-    p.motor_elec_W = mp.electrical_W;
-    p.motor_efficiency = mp.efficiency;
-    p.engine_mode = static_cast<double>(mode);
-    p.engine_rad_s = w_e;
-    p.engine_Nm = t_e;
-    p.engine_W = p_eng;
-    p.fuel_W = fuel;
-    p.generator_W = gen_e;
-    p.brakes_W = brakes;
-
-    auto& f = out.flows;
-    f.sources.fuel = fuel;
-    book_road_load(f, d);
-    f.sinks.brakes += brakes;
-    f.sinks.engine_loss = fuel - p_eng;
-    f.sinks.generator_loss = p_eng - gen_e;
-    f.sinks.motor_loss = mp.electrical_W - mp.mechanical_W;
-    // Driveline losses of the demanded flow; a torque-limited shortfall is
-    // already in `unserved`, a regen-limited excess in `brakes`.
-    if (moving) {
-      f.sinks.final_drive = dr.fd_loss;
-      f.sinks.gearbox = dr.gb_loss;
-    }
-    f.sinks.accessories = acc;
-    return out;
-  }
-};
-
 /// Parameters of a series powertrain.
 template <class Shift, class Controller, class Rules, class ColdStart>
 struct series_params {
@@ -397,5 +265,45 @@ class series : public detail::hybrid_base<series<Engine, B, G, Shift, Controller
   map_motor motor_;
   G gearbox_;
 };
+
+/// The default series hybrid as a composition of parts.
+template <class Engine, Battery B, Gearbox G, class Shift, ColdStartModel ColdStart = linear_cold_start,
+          AccelerationScheme Accel = five_point_acceleration>
+using series_hybrid =
+    parts::composed<parts::wheels, parts::chain<parts::stepped_transmission<G, Shift>, parts::fixed_ratio>,
+                    parts::electric_machine<map_motor>,
+                    parts::dc_bus<B, parts::bus_accessories, parts::genset<Engine, fixed_efficiency_generator, ColdStart>>,
+                    parts::thermostat_control, Accel>;
+
+/// The numbers a `series_hybrid` is built from: those of a `series`, less
+/// the rule set (the thesis vehicles keep one set for both variants).
+template <class Shift, ColdStartModel ColdStart = linear_cold_start>
+struct series_hybrid_params {
+  std::string vehicle_id;
+  vehicle_body body;
+  double accessory_W = 500.0;  ///< on the electric bus, W; >= 0
+  series_common common{};
+  Shift shift{};
+  thermostat controller{};
+  ColdStart cold_start{};
+};
+
+/// Builds a `series_hybrid` part by part.
+/// @throws data_error if a parameter is out of range.
+template <class Engine, Battery B, Gearbox G, class Shift, ColdStartModel ColdStart = linear_cold_start,
+          AccelerationScheme Accel = five_point_acceleration>
+[[nodiscard]] series_hybrid<Engine, B, G, Shift, ColdStart, Accel> make_series_hybrid(
+    const series_hybrid_params<Shift, ColdStart>& p, Engine engine, map_motor motor, B battery, G gearbox) {
+  const series_common& cm = p.common;
+  gearbox.validate(units::to_rpm(motor.max_speed()));
+  return {{p.vehicle_id, p.body, cm.initial_soc},
+          parts::wheels{cm.regen_limit_W},
+          parts::chain(parts::stepped_transmission<G, Shift>{gearbox, p.shift}, parts::fixed_ratio{cm.motor_ratio}),
+          parts::electric_machine<map_motor>{std::move(motor)},
+          parts::dc_bus(std::move(battery), parts::bus_accessories{p.accessory_W},
+                        parts::genset<Engine, fixed_efficiency_generator, ColdStart>{std::move(engine), cm.generator,
+                                                                                      p.cold_start}),
+          parts::thermostat_control{p.controller, cm.engine_power_W, cm.engine_speed_rad_s}};
+}
 
 }  // namespace hevsim

@@ -62,14 +62,11 @@
 namespace hevsim::vehicle {
 
 template <std::size_t Gears>
-using conventional_car =
-    conventional<map_engine<linear_interp>, stepped_gearbox<Gears>, hysteresis_shift, physical_conventional_rules>;
+using conventional_car = conventional_vehicle<map_engine<linear_interp>, stepped_gearbox<Gears>, hysteresis_shift>;
 template <std::size_t Gears>
-using parallel_car = parallel<map_engine<linear_interp>, rint_battery, stepped_gearbox<Gears>, hysteresis_shift,
-                              semi_load_following, physical_parallel_rules>;
-using electric_car = battery_electric<rint_battery, stepped_gearbox<1>, least_power_gear, physical_series_rules>;
-using power_split_car =
-    power_split<map_engine<linear_interp>, map_motor, rint_battery, best_line_split, physical_power_split_rules>;
+using parallel_car = parallel_hybrid<map_engine<linear_interp>, rint_battery, stepped_gearbox<Gears>, hysteresis_shift>;
+using electric_car = electric_vehicle<rint_battery, stepped_gearbox<1>, least_power_gear>;
+using power_split_car = power_split_hybrid<map_engine<linear_interp>, map_motor, rint_battery>;
 
 /// Gear counts a stepped gearbox may have (each is a type of its own).
 using supported_gear_counts = std::index_sequence<4, 5, 6, 8, 10>;
@@ -435,7 +432,8 @@ inline power_split_car power_split_for(const vehicle_spec& s, const std::string&
                          fmt(ctl.soc_low), ", high ", fmt(ctl.soc_high), "), charge gain ", fmt(p_e / 1000.0),
                          " kW per unit SoC; fuel economy SoC-corrected from starts at ", fmt(soc_a), " and ",
                          fmt(soc_b)));
-  return power_split_car({s.id, body_of(s), acc_W, cm, ctl, {}, {}}, engine, mg1, mg2, pack);
+  return make_power_split_hybrid(power_split_hybrid_params<>{s.id, body_of(s), acc_W, cm, ctl, {}}, engine, mg1, mg2,
+                                 pack);
 }
 
 inline double accessory_W_for(const vehicle_spec& s, std::vector<std::string>& notes) {
@@ -473,9 +471,9 @@ inline double accessory_W_for(const vehicle_spec& s, std::vector<std::string>& n
           dl.ratios.size(),
           [&](auto n) -> built_powertrain {
             constexpr std::size_t N = decltype(n)::value;
-            typename conventional_car<N>::params pp{s.id, body, acc_W, {}, {}, {}};
+            conventional_vehicle_params<hysteresis_shift> pp{s.id, body, acc_W, {}, {}};
             pp.shift.overspeed_rpm = units::to_rpm(e.speed_rad_s[e.speed_rad_s.size() - 1]);
-            return conventional_car<N>(
+            return make_conventional_vehicle(
                 pp, map_engine<linear_interp>(e, {*e.idle_speed_rad_s}),
                 detail::make_gearbox<N>(dl.ratios, dl.gear_efficiency, dl.final_drive, dl.final_drive_efficiency));
           },
@@ -515,9 +513,9 @@ inline double accessory_W_for(const vehicle_spec& s, std::vector<std::string>& n
           dl.ratios.size(),
           [&](auto n) -> built_powertrain {
             constexpr std::size_t N = decltype(n)::value;
-            typename parallel_car<N>::params pp{s.id, body, acc_W, cm, {}, ctl, {}, {}};
+            parallel_hybrid_params<hysteresis_shift> pp{s.id, body, acc_W, cm, {}, ctl, {}};
             pp.shift.overspeed_rpm = units::to_rpm(engine_top);
-            return parallel_car<N>(
+            return make_parallel_hybrid(
                 pp, map_engine<linear_interp>(e, {*e.idle_speed_rad_s}), motor, pack,
                 detail::make_gearbox<N>(dl.ratios, dl.gear_efficiency, dl.final_drive, dl.final_drive_efficiency));
           },
@@ -531,17 +529,17 @@ inline double accessory_W_for(const vehicle_spec& s, std::vector<std::string>& n
       const detail::driveline dl =
           detail::driveline_for(s, gearbox_kind::single_speed, motor.max_speed(), s.motor->rated_power_kW * units::kW,
                                 180.0 * units::kmh, false, notes);
-      series_common cm;
-      cm.motor_ratio = 1.0;
-      cm.regen_limit_W = std::min(s.motor->rated_power_kW, s.battery->max_power_kW.value_or(1e9)) * units::kW;
-      cm.initial_soc = s.battery->soc_max.value_or(1.0);
+      electric_vehicle_params<least_power_gear> ep{s.id, body, acc_W};
+      ep.motor_ratio = 1.0;
+      ep.regen_limit_W = std::min(s.motor->rated_power_kW, s.battery->max_power_kW.value_or(1e9)) * units::kW;
+      ep.initial_soc = s.battery->soc_max.value_or(1.0);
+      ep.shift = least_power_gear{1.0};
       charger_efficiency = s.battery->charger_efficiency.value_or(0.9);
       if (!s.battery->charger_efficiency) notes.push_back("battery: charger efficiency 0.9 (wall to battery)");
-      notes.push_back(concat("EV: starts full (SoC ", detail::fmt(cm.initial_soc),
+      notes.push_back(concat("EV: starts full (SoC ", detail::fmt(ep.initial_soc),
                              "); consumption = battery energy drawn / charger efficiency"));
-      const least_power_gear gears{1.0};
-      pt = electric_car(
-          {s.id, body, acc_W, cm, gears, {}, {}, {}}, no_engine{}, motor, pack,
+      pt = make_electric_vehicle(
+          ep, motor, pack,
           detail::make_gearbox<1>(dl.ratios, dl.gear_efficiency, dl.final_drive, dl.final_drive_efficiency));
     }
   } catch (const data_error& e) {

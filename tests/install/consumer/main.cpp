@@ -8,14 +8,14 @@
 
 int main() {
   using namespace hevsim;
-  using saturn = conventional<map_engine<linear_interp>, manual_gearbox_5, hysteresis_shift,
-                              physical_conventional_rules>;
+  using saturn = conventional_vehicle<map_engine<linear_interp>, manual_gearbox_5, hysteresis_shift>;
   const std::string data = HEVSIM_CONSUMER_DATA;
   vehicle_body body{.mass_kg = 1300, .drag_coefficient = 0.29, .frontal_area_m2 = 1.9, .rolling_coefficient = 0.0075};
-  const saturn car({"saturn", body, 500.0, {}, {}, {}},
-                   map_engine<linear_interp>(io::load_engine_map(data + "/maps/advisor_fc_si95_saturn_1p9_dohc.json"),
-                                             {800.0 * units::rpm}),
-                   thesis_manual_gearbox());
+  const saturn car = make_conventional_vehicle(
+      conventional_vehicle_params<hysteresis_shift>{"saturn", body, 500.0 /* W accessories */, {}, {}},
+      map_engine<linear_interp>(io::load_engine_map(data + "/maps/advisor_fc_si95_saturn_1p9_dohc.json"),
+                                {800.0 * units::rpm /* idle */}),
+      thesis_manual_gearbox());
   const run_result r = simulate(car, io::load_cycle(data + "/cycles/hwfet.csv"));
   std::printf("hevsim %s: consumer HWFET %.2f mpge, balance residual %.1e\n", version_string(), r.mpge(),
               r.balance_residual());

@@ -1,0 +1,242 @@
+#pragma once
+/// @file
+/// Accounts and events that a part declares for itself, so that a new part
+/// (a fuel-cell stack, a torque converter) brings its own ledger lines and
+/// limit counters without a change to the core's fixed accounts.
+///
+/// A part's *book* is a Hana struct whose members are `part_account<K>`
+/// (a flow in W per step, integrated to J per run) or `part_event_of<L>`
+/// (`part_limit`: a demand refused; `part_count`: an occurrence), counted
+/// like `run_counters`. A powertrain whose step output has a member `parts`,
+/// a `boost::hana::tuple` of such books, and a static `part_book_names()`,
+/// gets every member integrated by simulate() into `run_result::parts`
+/// (`part_totals`: accounts and counters named `<part>.<member>`);
+/// `run_result::balance_residual()` includes the accounts and
+/// `fail_on_limits` stops at a `part_limit`.
+#include <boost/hana/accessors.hpp>
+#include <boost/hana/at.hpp>
+#include <boost/hana/define_struct.hpp>
+#include <boost/hana/first.hpp>
+#include <boost/hana/for_each.hpp>
+#include <boost/hana/length.hpp>
+#include <boost/hana/second.hpp>
+#include <boost/hana/string.hpp>
+#include <boost/hana/tuple.hpp>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <hevsim/core/counter.hpp>
+
+namespace hevsim {
+
+/// What an account holds: energy entering (source), leaving (sink) or
+/// stored (positive = more stored).
+enum class account_kind : std::uint8_t { source, sink, storage };
+
+/// One ledger line of a part: W in a step, J in a run.
+template <account_kind K>
+struct part_account {
+  static constexpr account_kind kind = K;
+  double W = 0.0;
+};
+using part_source = part_account<account_kind::source>;
+using part_sink = part_account<account_kind::sink>;
+using part_storage = part_account<account_kind::storage>;
+
+/// An event a part raises in a step. `limit` events are demands the part
+/// refused (fail_on_limits stops a run at them); the others are counts.
+template <bool Limit>
+struct part_event_of {
+  static constexpr bool limit = Limit;
+  bool hit = false;
+  double excess = 0.0;    ///< how far beyond the limit, in the unit the part documents
+  double energy_W = 0.0;  ///< power involved (e.g. not delivered), W
+
+  constexpr void raise(double excess_ = 0.0, double energy_W_ = 0.0) noexcept {
+    hit = true;
+    excess = excess_;
+    energy_W = energy_W_;
+  }
+};
+using part_limit = part_event_of<true>;  ///< a demand the part could not meet
+using part_count = part_event_of<false>; ///< an occurrence (a start, a mode)
+
+/// A book with no lines (parts that book only into the core accounts).
+struct no_part_book {
+  BOOST_HANA_DEFINE_STRUCT(no_part_book);
+};
+
+/// A part account over a run, by name.
+struct named_account {
+  std::string name;  ///< "<part>.<member>"
+  account_kind kind;
+  double J = 0.0;
+};
+
+/// A part event's counter over a run, by name.
+struct named_counter {
+  std::string name;  ///< "<part>.<member>"
+  bool limit = false;
+  limit_counter counter{};
+};
+
+/// Run totals of part books.
+struct part_totals {
+  std::vector<named_account> accounts;
+  std::vector<named_counter> counters;
+
+  /// Σ of one kind of account, J.
+  [[nodiscard]] double total(account_kind k) const noexcept {
+    double s = 0.0;
+    for (const auto& a : accounts)
+      if (a.kind == k) s += a.J;
+    return s;
+  }
+  [[nodiscard]] const named_account* account(const std::string& name) const noexcept {
+    for (const auto& a : accounts)
+      if (a.name == name) return &a;
+    return nullptr;
+  }
+  [[nodiscard]] const named_counter* counter(const std::string& name) const noexcept {
+    for (const auto& c : counters)
+      if (c.name == name) return &c;
+    return nullptr;
+  }
+};
+
+namespace detail {
+
+template <class T>
+struct is_part_account : std::false_type {};
+template <account_kind K>
+struct is_part_account<part_account<K>> : std::true_type {};
+template <class T>
+struct is_part_event : std::false_type {};
+template <bool L>
+struct is_part_event<part_event_of<L>> : std::true_type {};
+
+/// Number of members of a Hana struct.
+template <class Book>
+inline constexpr std::size_t book_size = decltype(boost::hana::length(boost::hana::accessors<Book>()))::value;
+
+/// Run totals of one book type, in member order: J for accounts, counters for events.
+template <class Book>
+struct book_sums {
+  std::array<double, book_size<Book>> J{};
+  std::array<limit_counter, book_size<Book>> events{};
+
+  void add(const Book& b, double dt_s) noexcept {
+    std::size_t i = 0;
+    boost::hana::for_each(boost::hana::accessors<Book>(), [&](auto acc) {
+      const auto& m = boost::hana::second(acc)(b);
+      using M = std::remove_cvref_t<decltype(m)>;
+      static_assert(is_part_account<M>::value || is_part_event<M>::value,
+                    "a part book's members must be part_account<K> or part_event_of<L>");
+      if constexpr (is_part_account<M>::value) J[i] += m.W * dt_s;
+      else if (m.hit) events[i].hit(m.excess, dt_s, m.energy_W * dt_s);
+      ++i;
+    });
+  }
+  /// Numbers of accounts and of events in the book.
+  static constexpr std::pair<std::size_t, std::size_t> counts() noexcept {
+    std::size_t a = 0, e = 0;
+    boost::hana::for_each(boost::hana::accessors<Book>(), [&](auto acc) {
+      using M = std::remove_cvref_t<decltype(boost::hana::second(acc)(std::declval<const Book&>()))>;
+      if constexpr (is_part_account<M>::value) ++a;
+      else ++e;
+    });
+    return {a, e};
+  }
+  void write(const char* part, part_totals& out) const {
+    std::size_t i = 0;
+    boost::hana::for_each(boost::hana::accessors<Book>(), [&](auto acc) {
+      using M = std::remove_cvref_t<decltype(boost::hana::second(acc)(std::declval<const Book&>()))>;
+      std::string name = std::string(part) + "." + boost::hana::to<const char*>(boost::hana::first(acc));
+      if constexpr (is_part_account<M>::value) out.accounts.push_back({std::move(name), M::kind, J[i]});
+      else out.counters.push_back({std::move(name), M::limit, events[i]});
+      ++i;
+    });
+  }
+};
+
+/// Run totals of a hana::tuple of books.
+template <class Tuple>
+struct books_sums;
+template <class... Books>
+struct books_sums<boost::hana::tuple<Books...>> {
+  boost::hana::tuple<book_sums<Books>...> sums{};
+
+  void add(const boost::hana::tuple<Books...>& books, double dt_s) noexcept {
+    add_(books, dt_s, std::index_sequence_for<Books...>{});
+  }
+  /// Names and totals into `out`: one allocation per non-empty list, plus
+  /// each name longer than a string's own buffer.
+  template <class Names>
+  void write(const Names& names, part_totals& out) const {
+    std::size_t a = 0, e = 0;
+    ((a += book_sums<Books>::counts().first, e += book_sums<Books>::counts().second), ...);
+    if (a > 0) out.accounts.reserve(a);
+    if (e > 0) out.counters.reserve(e);
+    write_(names, out, std::index_sequence_for<Books...>{});
+  }
+
+ private:
+  template <std::size_t... I>
+  void add_(const boost::hana::tuple<Books...>& books, double dt_s, std::index_sequence<I...>) noexcept {
+    (boost::hana::at_c<I>(sums).add(boost::hana::at_c<I>(books), dt_s), ...);
+  }
+  template <class Names, std::size_t... I>
+  void write_(const Names& names, part_totals& out, std::index_sequence<I...>) const {
+    (boost::hana::at_c<I>(sums).write(names[I], out), ...);
+  }
+};
+
+/// Calls f(part, member, W) for every part account of a step output that
+/// keeps part books (names from `Out::part_book_names()`).
+template <class Out, class F>
+  requires requires(const Out& o) {
+    o.parts;
+    Out::part_book_names();
+  }
+void for_each_part_account(const Out& out, F&& f) {
+  const auto names = Out::part_book_names();
+  std::size_t i = 0;
+  boost::hana::for_each(out.parts, [&](const auto& b) {
+    using B = std::remove_cvref_t<decltype(b)>;
+    boost::hana::for_each(boost::hana::accessors<B>(), [&](auto acc) {
+      const auto& m = boost::hana::second(acc)(b);
+      if constexpr (is_part_account<std::remove_cvref_t<decltype(m)>>::value)
+        f(names[i], boost::hana::to<const char*>(boost::hana::first(acc)), m.W);
+    });
+    ++i;
+  });
+}
+
+/// The first `limit` event raised in a tuple of books: its member name and size.
+template <class... Books>
+[[nodiscard]] const char* first_part_limit(const boost::hana::tuple<Books...>& books, double& excess) noexcept {
+  const char* found = nullptr;
+  boost::hana::for_each(books, [&](const auto& b) {
+    using B = std::remove_cvref_t<decltype(b)>;
+    boost::hana::for_each(boost::hana::accessors<B>(), [&](auto acc) {
+      const auto& m = boost::hana::second(acc)(b);
+      using M = std::remove_cvref_t<decltype(m)>;
+      if constexpr (is_part_event<M>::value && M::limit) {
+        if (!found && m.hit) {
+          found = boost::hana::to<const char*>(boost::hana::first(acc));
+          excess = m.excess;
+        }
+      }
+    });
+  });
+  return found;
+}
+
+}  // namespace detail
+}  // namespace hevsim

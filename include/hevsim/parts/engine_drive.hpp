@@ -1,0 +1,157 @@
+#pragma once
+/// @file
+/// An engine as the drive at the end of a shaft chain (the conventional
+/// car): a friction clutch between the chain and the crankshaft, the
+/// accessories on the crankshaft, the engine's full-load curve and fuel map
+/// with closed-throttle braking and fuel cut-off.
+///
+/// The clutch: engaged when the input shaft turns at least at idle speed;
+/// below it, driving, it slips with the engine at idle (the slip is its
+/// loss); coasting, it opens and the brakes take the wheels' power. In
+/// overrun the engine absorbs at most its closed-throttle torque plus the
+/// accessories: the drive asks the chain again for the wheel power whose
+/// input demand the engine can take, and leaves the rest to the brakes at
+/// the wheels (the chain's feedback, see composed::driveline).
+#include <boost/hana/define_struct.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <hevsim/components/cold_start.hpp>
+#include <hevsim/components/map_engine.hpp>
+#include <hevsim/parts/control.hpp>
+#include <hevsim/parts/part.hpp>
+
+namespace hevsim::parts {
+
+/// What the engine drive sees at the chain's demand (nothing is decided
+/// before the command: the engine drive has no source to manage).
+struct engine_preview {
+  shaft in;
+  [[nodiscard]] static constexpr double bus_W() noexcept { return 0.0; }
+};
+
+template <class Engine, ColdStartModel ColdStart = linear_cold_start>
+struct engine_drive {
+  static constexpr const char* name = "engine";
+
+  struct state_type {
+    double engine_run_s = 0.0;  ///< engine running time since the start, s (cold start)
+  };
+
+  Engine engine;
+  double accessory_W = 500.0;  ///< on the crankshaft while the key is on, W; >= 0
+  ColdStart cold_start{};
+
+  struct signals_type {
+    BOOST_HANA_DEFINE_STRUCT(signals_type,
+      (double, speed_rad_s),
+      (double, torque_Nm),
+      (double, crank_W),       ///< negative when motored (overrun)
+      (double, fuel_W),
+      (double, efficiency),
+      (double, clutch_slip_W)
+    );
+  };
+
+  void validate() const {
+    if (!(accessory_W >= 0.0) || !std::isfinite(accessory_W))
+      throw data_error(hevsim::detail::concat("engine_drive: accessory_W must be >= 0, is ", accessory_W));
+  }
+
+  [[nodiscard]] const Engine& mover() const noexcept { return engine; }
+  /// The load on the crankshaft besides the chain (a shift schedule counts it).
+  [[nodiscard]] double shaft_load_W(const step_context& ctx) const noexcept { return ctx.key ? accessory_W : 0.0; }
+  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine.fuel_J_per_L(); }
+
+  [[nodiscard]] engine_preview preview(const step_context&, const shaft& in) const noexcept { return {in}; }
+
+  template <class Driveline>
+  double solve(const step_context& ctx, state_type& s, const engine_preview& v, const source_command&, Driveline& dl,
+               part_io<engine_drive> io) const noexcept {
+    auto& b = io.book;
+    const double acc = shaft_load_W(ctx);
+    const double p_w = dl.wheel_W();
+    const double w_in = v.in.speed_rad_s, w_idle = engine.idle_speed();
+    const bool engaged = ctx.moving && w_in >= w_idle;
+    double w_e = 0.0, shaft_W = 0.0, slip = 0.0;
+    if (!ctx.key) {
+      // Engine off: nothing can drive; whatever must be absorbed is braked.
+      if (ctx.moving) {  // at rest the wheels brake what there is
+        dl.disengage();
+        if (p_w > 0.0) b.flows.sources.unserved += p_w;
+        else b.flows.sinks.brakes += -p_w;
+      }
+    } else if (!ctx.moving || (p_w < 0.0 && !engaged)) {
+      // At rest (the wheels brake what there is) or coasting with the clutch open.
+      if (ctx.moving) {
+        dl.disengage();
+        b.flows.sinks.brakes += std::max(0.0, -p_w);
+      }
+      w_e = w_idle;
+      shaft_W = acc;
+    } else if (p_w >= 0.0) {
+      const double gb_in = v.in.power_W;
+      if (engaged) {
+        w_e = w_in;
+        shaft_W = gb_in + acc;
+      } else {  // launch: the clutch slips with the engine at idle speed
+        const double t_clutch = gb_in / w_in;
+        w_e = w_idle;
+        slip = t_clutch * (w_idle - w_in);
+        shaft_W = t_clutch * w_idle + acc;
+      }
+    } else {
+      // Overrun in gear: closed throttle and accessories absorb what they can.
+      w_e = w_in;
+      const double absorb_max = -engine.closed_throttle_torque(w_e) * w_e + acc;
+      double gb_in = v.in.power_W;
+      if (-gb_in > absorb_max) {
+        // Exact for a gearbox, whose losses are proportional; close for a CVT's map.
+        const double wheel_limit = p_w * absorb_max / -gb_in;
+        b.flows.sinks.brakes += wheel_limit - p_w;
+        gb_in = dl.resolve(wheel_limit).power_W;
+      }
+      shaft_W = gb_in + acc;
+    }
+
+    double torque = w_e > 0.0 ? shaft_W / w_e : 0.0;
+    if (w_e > 0.0) {
+      const double t_max = engine.max_torque(w_e);
+      if (torque > t_max) {  // full load: deliver what the engine can, count the rest
+        b.events.engine_torque_limited = true;
+        b.events.engine_torque_excess_Nm = torque - t_max;
+        b.flows.sources.unserved += (torque - t_max) * w_e;
+        torque = t_max;
+      }
+    }
+    const double crank = torque * w_e;
+    double fuel = 0.0;
+    if (w_e > 0.0) {
+      const engine_fuel ef = engine.fuel(w_e, torque);
+      fuel = ef.fuel_W;  // zero at or below the closed-throttle torque (fuel cut)
+      b.events.engine_map_extrapolated = ef.extrapolated && torque > 0.0;
+      b.events.engine_map_clamped = ef.outside_map;
+      if (ctx.cycle.cold_start) fuel *= cold_start.factor(s.engine_run_s);
+      s.engine_run_s += ctx.dt_s;
+      b.events.engine_on = true;
+    }
+    HEVSIM_LOSS(fuel - crank, fuel);
+    HEVSIM_LOSS(slip, shaft_W);
+    b.flows.sources.fuel += fuel;
+    b.flows.sinks.engine_loss += fuel - crank;
+    b.flows.sinks.clutch += slip;
+    b.flows.sinks.accessories += acc;
+    b.crank_W += crank;
+    io.signals.speed_rad_s = w_e;
+    io.signals.torque_Nm = torque;
+    io.signals.crank_W = crank;
+    io.signals.fuel_W = fuel;
+    io.signals.efficiency = fuel > 0.0 ? crank / fuel : 0.0;
+    io.signals.clutch_slip_W = slip;
+    return 0.0;
+  }
+};
+
+}  // namespace hevsim::parts

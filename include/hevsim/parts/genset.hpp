@@ -1,0 +1,91 @@
+#pragma once
+/// @file
+/// An engine-generator set on the bus (the series hybrid's APU): the engine
+/// runs off, idling, or at the energy manager's set point; the generator
+/// turns its crankshaft power into bus power at a fixed efficiency.
+#include <boost/hana/define_struct.hpp>
+
+#include <utility>
+
+#include <hevsim/components/cold_start.hpp>
+#include <hevsim/components/map_engine.hpp>
+#include <hevsim/components/map_motor.hpp>
+#include <hevsim/control/thermostat.hpp>
+#include <hevsim/parts/control.hpp>
+#include <hevsim/parts/part.hpp>
+
+namespace hevsim::parts {
+
+template <class Engine, class Generator = fixed_efficiency_generator, ColdStartModel ColdStart = linear_cold_start>
+struct genset {
+  static constexpr const char* name = "genset";
+
+  struct state_type {
+    double engine_run_s = 0.0;  ///< engine running time since the start, s (cold start)
+  };
+
+  Engine engine;
+  Generator generator{};
+  ColdStart cold_start{};
+
+  struct signals_type {
+    BOOST_HANA_DEFINE_STRUCT(signals_type,
+      (double, mode),          ///< engine_mode: 0 off, 1 idle, 2 deliver
+      (double, engine_rad_s),
+      (double, engine_Nm),
+      (double, engine_W),
+      (double, fuel_W),
+      (double, generator_W)    ///< onto the bus
+    );
+  };
+
+  void validate() const { generator.validate(); }
+
+  /// Runs the engine as commanded; returns the power drawn from the bus
+  /// (< 0: the generator supplies it).
+  [[nodiscard]] double bus_W(const step_context& ctx, state_type& s, const source_command& cmd,
+                             part_io<genset> io) const noexcept {
+    auto& b = io.book;
+    double w_e = 0.0, t_e = 0.0, fuel = 0.0;
+    if (cmd.mode == engine_mode::idle) {
+      w_e = engine.idle_speed();
+      fuel = engine.fuel(w_e, 0.0).fuel_W;
+    } else if (cmd.mode == engine_mode::deliver) {
+      w_e = cmd.speed_rad_s;
+      t_e = cmd.power_W / w_e;
+      const double t_max = engine.max_torque(w_e);
+      if (t_e > t_max) {  // full load: the set point is held at the curve
+        b.events.engine_torque_limited = true;
+        b.events.engine_torque_excess_Nm = t_e - t_max;
+        t_e = t_max;
+      }
+      const engine_fuel ef = engine.fuel(w_e, t_e);
+      fuel = ef.fuel_W;
+      b.events.engine_map_clamped = ef.outside_map;
+    }
+    if (is_running(cmd.mode)) {
+      if (ctx.cycle.cold_start) fuel *= cold_start.factor(s.engine_run_s);
+      s.engine_run_s += ctx.dt_s;
+      b.events.engine_on = true;
+    }
+    const double p_eng = t_e * w_e;
+    const double gen = p_eng * generator.efficiency();
+    HEVSIM_LOSS(fuel - p_eng, fuel);
+    HEVSIM_LOSS(p_eng - gen, p_eng);
+    b.flows.sources.fuel += fuel;
+    b.flows.sinks.engine_loss += fuel - p_eng;
+    b.flows.sinks.generator_loss += p_eng - gen;
+    b.crank_W += p_eng;
+    io.signals.mode = static_cast<double>(cmd.mode);
+    io.signals.engine_rad_s = w_e;
+    io.signals.engine_Nm = t_e;
+    io.signals.engine_W = p_eng;
+    io.signals.fuel_W = fuel;
+    io.signals.generator_W = gen;
+    return -gen;
+  }
+
+  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine.fuel_J_per_L(); }
+};
+
+}  // namespace hevsim::parts

@@ -1,0 +1,146 @@
+#pragma once
+/// @file
+/// The protocol that parts of a composed powertrain follow (see
+/// docs/design.md, "Writing a part").
+///
+/// A step is backward facing: the road load asks the wheels for a power at
+/// a speed; each shaft part between the wheels and the drive maps the
+/// demand on its wheel-side shaft to a demand on its source-side shaft and
+/// books what it loses on the way; the drive (the machine or node at the
+/// end of the shaft chain) meets that demand within its window and asks the
+/// electric bus for power; the bus's sources and its storage settle it.
+///
+/// Every part keeps four things apart: its parameters (the part object,
+/// immutable), its `state_type` (what persists between steps, owned by the
+/// powertrain's state), its `signals_type` (a Hana struct of the numbers it
+/// records each step) and its `book_type` (accounts and events it declares
+/// for itself, see core/part_ledger.hpp). Each may be omitted: the traits
+/// below supply empty ones.
+///
+/// Energy moves between parts only through shafts (speed, power) and the
+/// bus (power); a part books as loss what came in minus what went out, and
+/// a loss is never negative (asserted with HEVSIM_LOSS in debug and test
+/// builds: the second law per part).
+#include <boost/hana/define_struct.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+
+#include <hevsim/core/cycle.hpp>
+#include <hevsim/core/error.hpp>
+#include <hevsim/core/ledger.hpp>
+#include <hevsim/core/part_ledger.hpp>
+#include <hevsim/core/results.hpp>
+#include <hevsim/core/road_load.hpp>
+
+namespace hevsim::parts {
+
+/// What every part sees of the step being solved.
+struct step_context {
+  const drive_cycle& cycle;
+  std::size_t k;       ///< sample index
+  double dt_s;         ///< step length, s
+  bool key;            ///< key on (the cycle's key-on signal)
+  road_demand road;    ///< the road load at this sample
+  bool moving;         ///< the wheels turn (the wheels part decides)
+};
+
+/// A demand on a shaft, seen from its wheel side: the speed it turns at and
+/// the power that must cross it toward the wheels (< 0: power flowing back
+/// from the wheels, braking). Power and speed are carried, torque derived,
+/// so that a chain of parts rounds as a hand-written chain does.
+struct shaft {
+  double speed_rad_s = 0.0;
+  double power_W = 0.0;
+  [[nodiscard]] double torque_Nm() const noexcept { return power_W / speed_rad_s; }
+};
+
+/// The core part of a step's book: flows into the fixed ledger accounts (W)
+/// and the core events. Parts add to it; none overwrites another's entry.
+struct step_book {
+  energy_accounts flows{};
+  step_events events{};
+  double crank_W = 0.0;             ///< engine crankshaft power (mean engine efficiency)
+  double motor_electrical_W = 0.0;  ///< net electrical power into the traction machine(s)
+};
+
+/// The second law for one part's booked loss: >= 0 up to round-off.
+#define HEVSIM_LOSS(loss_W, scale_W) \
+  HEVSIM_ASSERT((loss_W) >= -1e-9 * (1.0 + std::abs(scale_W)), "a part's booked loss must not be negative")
+
+/// Empty state and signals for parts that have none.
+struct no_state {};
+struct no_signals {
+  BOOST_HANA_DEFINE_STRUCT(no_signals);
+};
+
+namespace detail {
+template <class P>
+struct state_of {
+  using type = no_state;
+};
+template <class P>
+  requires requires { typename P::state_type; }
+struct state_of<P> {
+  using type = typename P::state_type;
+};
+template <class P>
+struct signals_of {
+  using type = no_signals;
+};
+template <class P>
+  requires requires { typename P::signals_type; }
+struct signals_of<P> {
+  using type = typename P::signals_type;
+};
+template <class P>
+struct book_of {
+  using type = no_part_book;
+};
+template <class P>
+  requires requires { typename P::book_type; }
+struct book_of<P> {
+  using type = typename P::book_type;
+};
+}  // namespace detail
+
+template <class P>
+using state_of = typename detail::state_of<P>::type;
+template <class P>
+using signals_of = typename detail::signals_of<P>::type;
+template <class P>
+using book_of = typename detail::book_of<P>::type;
+
+/// A part names itself (`static constexpr const char* name`); the name
+/// prefixes its signals and its book's lines in results and traces.
+template <class P>
+concept NamedPart = requires {
+  { P::name } -> std::convertible_to<const char*>;
+};
+
+/// What a part writes in a step: the core book, its own book and its signals.
+template <class P>
+struct part_io {
+  step_book& book;
+  book_of<P>& own;
+  signals_of<P>& signals;
+};
+
+/// Where a drive's window cuts a demand, what it cannot meet is left at the
+/// wheels: the chain is solved again for the wheel power whose demand at
+/// the drive is `achievable_W` (exact for a chain whose losses are
+/// proportional to the power, as a gearbox's at a given gear and speed),
+/// and the rest is not delivered (driving) or goes to the friction brakes
+/// (braking). Returns the new demand at the drive's shaft.
+/// @pre `achievable_W` has the sign of `demand.power_W` and a smaller magnitude.
+template <class Driveline>
+shaft limit_at_wheels(Driveline& dl, const shaft& demand, double achievable_W, step_book& b) noexcept {
+  const double p_w = dl.wheel_W();
+  const double wheel_limit = p_w * (achievable_W / demand.power_W);
+  if (p_w > 0.0) b.flows.sources.unserved += p_w - wheel_limit;
+  else b.flows.sinks.brakes += wheel_limit - p_w;
+  return dl.resolve(wheel_limit);
+}
+
+}  // namespace hevsim::parts

@@ -1,0 +1,225 @@
+#pragma once
+/// @file
+/// The power split's drive: the engine on the carrier of a planetary set,
+/// the generator (MG1) on the sun, the motor (MG2) and the final drive on
+/// the ring. The energy manager commands the engine's power and its speed
+/// on a line; the drive holds that speed within the windows the engine and
+/// MG1 allow (MG1 sets it), caps the torque at full load and at what MG1
+/// can react, and MG2 takes the rest of the ring torque within its envelope.
+#include <boost/hana/define_struct.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <hevsim/components/cold_start.hpp>
+#include <hevsim/components/map_engine.hpp>
+#include <hevsim/components/map_motor.hpp>
+#include <hevsim/components/planetary.hpp>
+#include <hevsim/parts/control.hpp>
+#include <hevsim/parts/part.hpp>
+
+namespace hevsim::parts {
+
+/// Operating mode of a power-split step (thesis §5.4 item 9).
+enum class split_mode_kind : int { zev = 0, battery_assist = 1, load_levelling = 2 };
+
+/// The ring's demand, as the manager sees it.
+struct planetary_preview {
+  double ring_rad_s = 0.0;
+  double ring_W = 0.0;  ///< power the ring must deliver toward the wheels (< 0 braking)
+  [[nodiscard]] static constexpr double bus_W() noexcept { return 0.0; }  ///< decided by the command
+};
+
+template <class Engine, class MG1 = map_motor, class MG2 = map_motor, ColdStartModel ColdStart = linear_cold_start>
+struct planetary_drive {
+  static constexpr const char* name = "split";
+
+  struct state_type {
+    double engine_run_s = 0.0;  ///< engine running time since the start, s (cold start)
+  };
+
+  Engine engine;
+  MG1 mg1;
+  MG2 mg2;
+  simple_planetary planetary{};
+  double engine_max_speed_rad_s = 4000.0 * units::rpm;  ///< > idle
+  double mg1_max_speed_rad_s = 5500.0 * units::rpm;     ///< > 0
+  ColdStart cold_start{};
+
+  struct signals_type {
+    BOOST_HANA_DEFINE_STRUCT(signals_type,
+      (double, mode),          ///< 0 ZEV, 1 battery assist, 2 load levelling
+      (double, engine_rad_s),  ///< carrier
+      (double, engine_Nm),
+      (double, engine_W),
+      (double, fuel_W),
+      (double, mg1_rad_s),     ///< sun
+      (double, mg1_Nm),
+      (double, mg1_elec_W),
+      (double, mg2_rad_s),     ///< ring
+      (double, mg2_Nm),
+      (double, mg2_elec_W),
+      (double, planetary_check_W)  ///< Ps + Pc + Pr − loss: 0 up to round-off
+    );
+  };
+
+  void validate() const {
+    planetary.validate();
+    if (!(mg1_max_speed_rad_s > 0.0))
+      throw data_error(hevsim::detail::concat("planetary_drive: mg1_max_speed_rad_s must be > 0, is ", mg1_max_speed_rad_s));
+    if (!(engine_max_speed_rad_s > engine.idle_speed()))
+      throw data_error(hevsim::detail::concat("planetary_drive: engine_max_speed_rad_s must exceed idle, is ",
+                                              engine_max_speed_rad_s));
+  }
+
+  [[nodiscard]] const MG2& mover() const noexcept { return mg2; }
+  [[nodiscard]] double fuel_J_per_L() const noexcept { return engine.fuel_J_per_L(); }
+
+  [[nodiscard]] planetary_preview preview(const step_context&, const shaft& in) const noexcept {
+    return {in.speed_rad_s, in.power_W};
+  }
+
+  template <class Driveline>
+  double solve(const step_context& ctx, state_type& s, const planetary_preview& v, const source_command& cmd,
+               Driveline&, part_io<planetary_drive> io) const noexcept {
+    auto& b = io.book;
+    const auto& pg = planetary;
+    const double w_r = v.ring_rad_s;
+    const bool on = cmd.mode == engine_mode::deliver;
+    double w_e = 0.0, t_e = 0.0;
+    if (on) {
+      w_e = std::clamp(cmd.speed_rad_s, engine.idle_speed(), engine_max_speed_rad_s);
+      // |ωs| <= limit: ωe within [(Nr ωr − Ns ωs_max)/(Ns+Nr), (Nr ωr + Ns ωs_max)/(Ns+Nr)]. If the two
+      // windows do not overlap (extreme vehicle speeds), hold the engine's own limit and count MG1's.
+      const double lo = pg.carrier_speed(-mg1_max_speed_rad_s, w_r), hi = pg.carrier_speed(mg1_max_speed_rad_s, w_r);
+      const double w_lo = std::max(lo, engine.idle_speed()), w_hi = std::min(hi, engine_max_speed_rad_s);
+      w_e = w_lo <= w_hi ? std::clamp(w_e, w_lo, w_hi) : std::min(w_lo, engine_max_speed_rad_s);
+      t_e = std::min(cmd.power_W / w_e, engine.max_torque(w_e));
+      // MG1 must react Ts = −Te·Ns/(Ns+Nr) within its envelope.
+      const double w_s0 = pg.sun_speed(w_e, w_r);
+      const double ts_limit = std::min(mg1.max_torque(w_s0), -mg1.min_torque(w_s0));
+      t_e = std::min(t_e, ts_limit * (pg.ns() + pg.nr()) / pg.ns());
+    }
+    const double w_s = pg.sun_speed(w_e, w_r);
+    const auto split = pg.split(t_e);
+    const double p_eng = t_e * w_e;
+
+    // MG2 takes the rest of the ring torque, within its envelope.
+    double t_m = ctx.moving ? v.ring_W / w_r + split.ring_Nm : 0.0;
+    if (ctx.moving) {
+      const double t_hi = mg2.max_torque(w_r), t_lo = mg2.min_torque(w_r);
+      if (t_m > t_hi) {
+        b.events.motor_torque_limited = true;
+        b.events.motor_torque_excess_Nm = t_m - t_hi;
+        b.flows.sources.unserved += (t_m - t_hi) * w_r;
+        t_m = t_hi;
+      } else if (t_m < t_lo) {
+        b.events.motor_torque_limited = true;
+        b.events.motor_torque_excess_Nm = t_lo - t_m;
+        b.flows.sinks.brakes += (t_lo - t_m) * w_r;
+        t_m = t_lo;
+      }
+    }
+    const motor_point m2 = ctx.moving ? mg2.run(w_r, t_m) : motor_point{0, 0, 0, 0, false, false};
+    const motor_point m1 = on ? mg1.run(w_s, split.sun_Nm) : motor_point{0, 0, 0, 0, false, false};
+    b.events.motor_map_outside = b.events.motor_map_outside || m2.outside_map || m1.outside_map;
+
+    double fuel = 0.0;
+    if (on) {
+      const engine_fuel ef = engine.fuel(w_e, t_e);
+      fuel = ef.fuel_W;
+      b.events.engine_map_clamped = ef.outside_map;
+      if (ctx.cycle.cold_start) fuel *= cold_start.factor(s.engine_run_s);
+      s.engine_run_s += ctx.dt_s;
+      b.events.engine_on = true;
+    }
+    b.events.engine_speed_violation = on && (w_e > engine_max_speed_rad_s || w_e < engine.idle_speed());
+    b.events.mg1_speed_violation = std::abs(w_s) > mg1_max_speed_rad_s * (1.0 + 1e-9);  // held at the limit is not over it
+    b.events.mg2_speed_violation = w_r > mg2.max_speed();
+
+    const double gear_loss = pg.loss_W(t_e, w_e, w_r);
+    HEVSIM_LOSS(fuel - p_eng, fuel);
+    HEVSIM_LOSS(gear_loss, p_eng);
+    HEVSIM_LOSS(m1.electrical_W - m1.mechanical_W, m1.mechanical_W);
+    HEVSIM_LOSS(m2.electrical_W - m2.mechanical_W, m2.mechanical_W);
+    b.flows.sources.fuel += fuel;
+    b.flows.sinks.engine_loss += fuel - p_eng;
+    b.flows.sinks.gearbox += gear_loss;
+    b.flows.sinks.generator_loss += m1.electrical_W - m1.mechanical_W;
+    b.flows.sinks.motor_loss += m2.electrical_W - m2.mechanical_W;
+    b.crank_W += p_eng;
+    b.motor_electrical_W += m2.electrical_W + m1.electrical_W;
+
+    auto& g = io.signals;
+    g.engine_rad_s = w_e;
+    g.engine_Nm = t_e;
+    g.engine_W = p_eng;
+    g.fuel_W = fuel;
+    g.mg1_rad_s = w_s;
+    g.mg1_Nm = split.sun_Nm;
+    g.mg1_elec_W = m1.electrical_W;
+    g.mg2_rad_s = w_r;
+    g.mg2_Nm = t_m;
+    g.mg2_elec_W = m2.electrical_W;
+    g.planetary_check_W = split.sun_Nm * w_s + t_e * w_e + split.ring_Nm * w_r - gear_loss;
+    HEVSIM_ASSERT(std::abs(g.planetary_check_W) <= 1e-9 * (1.0 + std::abs(p_eng) + std::abs(split.sun_Nm * w_s)),
+                  "planetary power balance Ps + Pc + Pr = loss");
+    return m2.electrical_W + m1.electrical_W;
+  }
+
+  /// After the bus has settled: the step's mode (the pack's sign decides it).
+  void settled(double battery_terminal_W, part_io<planetary_drive> io) const noexcept {
+    const bool on = io.book.events.engine_on;
+    const split_mode_kind m = !on                       ? split_mode_kind::zev
+                              : battery_terminal_W > 0.0 ? split_mode_kind::battery_assist
+                                                         : split_mode_kind::load_levelling;
+    io.signals.mode = static_cast<double>(m);
+    io.book.events.split_mode = static_cast<int>(m);
+  }
+};
+
+/// The power split's manager: the engine on its best-efficiency line. On
+/// and off with hysteresis and a least time between switches; forced on
+/// below `soc_low` and where a stopped engine would over-speed MG1; off
+/// with the key. The power asked is the ring's positive demand plus the bus
+/// loads plus a charge term, within [engine_off_W, the line's maximum]; the
+/// speed is the line's for that power.
+template <class Rule>
+struct best_line_control {
+  static constexpr const char* name = "control";
+
+  struct state_type {
+    bool engine_on = false;
+    double since_switch_s = 1e9;  ///< time since the last start or stop, s
+  };
+
+  Rule rule{};
+
+  template <class View>
+  [[nodiscard]] source_command command(state_type& s, const View& v) const noexcept {
+    const Rule& ctl = rule;
+    const auto& pg = v.drive.planetary;
+    const double mg1_max = v.drive.mg1_max_speed_rad_s;
+    const double w_r = v.preview.ring_rad_s;
+    const double charge = ctl.charge_gain_W * (ctl.soc_target - v.soc);
+    const double request = std::max(v.preview.ring_W, 0.0) + v.loads_W + charge;
+    s.since_switch_s += v.ctx.dt_s;
+    const bool overspeed = std::abs(pg.sun_speed(0.0, w_r)) > mg1_max;  // a stopped engine would over-speed MG1
+    bool want = s.engine_on;
+    if (!v.ctx.key) want = false;
+    else if (v.soc < ctl.soc_low || overspeed) want = true;
+    else if (!s.engine_on) want = request > ctl.engine_on_W && v.ctx.road.speed_mps >= ctl.launch_speed_mps;
+    else want = !(request < ctl.engine_off_W || v.soc > ctl.soc_high || !v.ctx.moving);
+    const bool forced = !v.ctx.key || v.soc < ctl.soc_low || overspeed;
+    if (want != s.engine_on && (s.since_switch_s >= ctl.min_switch_s || forced)) {
+      s.engine_on = want;
+      s.since_switch_s = 0.0;
+    }
+    if (!s.engine_on) return {};
+    const double p_req = std::clamp(request, ctl.engine_off_W, ctl.line.max_power_W());
+    return {engine_mode::deliver, p_req, ctl.line.speed_for(p_req)};
+  }
+};
+
+}  // namespace hevsim::parts

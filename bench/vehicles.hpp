@@ -8,6 +8,7 @@
 #include "vehicles/composed_hybrids.hpp"
 #include "vehicles/saturn_transmissions.hpp"
 #include "vehicles/thesis_conventional.hpp"
+#include "vehicles/toyota_mirai_2016.hpp"
 #include "vehicles/toyota_prius_1997.hpp"
 #include "vehicles/wvu_futurecar_1997.hpp"
 #include "vehicles/wvu_futurecar_1998.hpp"
@@ -168,6 +169,7 @@ template <class F>
 void for_each_composed(F&& f) {
   f("p2_hybrid_example/default", vehicles::make_p2_hybrid());
   f("two_motor_hybrid_example/default", vehicles::make_two_motor_hybrid());
+  f("toyota_mirai_2016/default", vehicles::make_mirai());
 }
 
 /// Every example vehicle and variant above.

@@ -13,6 +13,7 @@
 #include "vehicles/thesis_conventional.hpp"
 #include "vehicles/saturn_transmissions.hpp"
 #include "vehicles/composed_hybrids.hpp"
+#include "vehicles/toyota_mirai_2016.hpp"
 #include "vehicles/toyota_prius_1997.hpp"
 #include "vehicles/wvu_futurecar_1997.hpp"
 #include "vehicles/wvu_futurecar_1998.hpp"
@@ -158,8 +159,12 @@ const char* composed_note = R"(Vehicles the thesis did not have, each one `using
 its hot soak), HWFET and US06, uncorrected and SoC-corrected (two runs
 interpolated to ΔSoC = 0). No published value is compared: these rows show
 that the architectures run, close their balances and stay in their SoC
-windows. The P2 and two-motor cars are illustrative mid-size sedans built from the maps in
-`data/` (see `examples/vehicles/composed_hybrids.hpp`). The two-motor car's 1.7 kWh NiMH pack and 76 kW engine cannot carry the US06's
+windows. A part's own ledger lines and counters (the fuel cell's stack loss,
+auxiliaries, power limit and starts) are listed under each table. The P2 and
+two-motor cars are illustrative mid-size sedans built from the maps in
+`data/` (see `examples/vehicles/composed_hybrids.hpp`); the Mirai is the
+FASTSim database's car with FASTSim's fuel-cell efficiency curve. The
+two-motor car's 1.7 kWh NiMH pack and 76 kW engine cannot carry the US06's
 peaks: those seconds are counted (pack-limited, trace missed).
 
 )";
@@ -207,6 +212,7 @@ int main(int argc, char** argv) {
     const std::size_t n_composed = all.size();
     all.push_back(vehicles::run_p2_hybrid());
     all.push_back(vehicles::run_two_motor_hybrid());
+    all.push_back(vehicles::run_mirai_2016());
 
     std::ostringstream md;
     md << preamble;
@@ -229,6 +235,7 @@ int main(int argc, char** argv) {
       if (!v.derived_records.empty()) report::print_soc_corrections(md, v);
       if (k == n_prius) vehicles::print_prius_ranges(md, v, 6000, 5500, 7500);
       if (k == n_prius + 1) vehicles::print_prius_ranges(md, v, 4000, 5500, 6000);
+      if (v.id == "toyota_mirai_2016") vehicles::print_hydrogen(md, v);
       md << "Runs, limits and balance:\n\n";
       report::print_limits(md, v);
     }

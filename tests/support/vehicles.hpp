@@ -93,6 +93,12 @@ using split_default = power_split_hybrid<map_engine<linear_interp>, map_motor, r
 using split_thesis = power_split<map_engine<nearest_cell>, fixed_efficiency_generator, thesis_battery,
                                  rules_own_control, thesis_power_split_rules>;
 using bev_default = electric_vehicle<rint_battery, manual_gearbox_5, least_power_gear>;
+/// A fuel-cell hybrid: one reduction, the motor, the bus with the stack and a NiMH buffer.
+using fuel_cell_default =
+    parts::composed<parts::wheels, parts::chain<parts::stepped_transmission<stepped_gearbox<1>, least_power_gear>>,
+                    parts::electric_machine<map_motor>,
+                    parts::dc_bus<rint_battery, parts::bus_accessories, parts::fuel_cell_stack>,
+                    parts::fuel_cell_load_following>;
 /// A P2 parallel hybrid: 6-speed automatic, engine behind a disconnect clutch, motor on the gearbox input.
 using p2_default =
     parts::composed<parts::wheels, parts::chain<parts::stepped_transmission<stepped_gearbox<6>, hysteresis_shift>>,
@@ -236,6 +242,43 @@ inline bev_default make_bev(const vehicle_knobs& k) {
   return make_electric_vehicle(electric_vehicle_params<least_power_gear>{"bev", k.body, k.accessory_W, common.motor_ratio, common.regen_limit_W, k.initial_soc,
                                 least_power_gear{common.motor_ratio}},
                                uqm_motor(k), measured_pack(shared_vehicle_data().hawker, 27, k), manual(tmax, k));
+}
+
+/// A fuel-cell car like the 2016 Mirai of examples/vehicles/toyota_mirai_2016.hpp: 1884 kg, Cd 0.30,
+/// A 2.786 m², μ 0.0076, r 0.334 m; 114 kW stack on FASTSim's H2FC curve; the UQM 100 kW map scaled to
+/// 113 kW; 34 NiMH modules; 300 W of accessories. The knobs scale the motor and pack; the stack follows
+/// the motor's scale.
+inline vehicle_knobs fuel_cell_knobs() {
+  vehicle_knobs k{body(1884, 0.30, 2.786, 0.0076, 0.334)};
+  k.accessory_W = 300.0;
+  k.initial_soc = 0.6;
+  return k;
+}
+
+inline fuel_cell_default make_fuel_cell(const vehicle_knobs& k) {
+  using namespace detail_vehicles;
+  const motor_map_data& src = shared_vehicle_data().uqm100;
+  const map_motor motor(scale_torque(src, 113.0 * units::kW / vehicle::peak_power(src) * k.motor_scale));
+  parts::fuel_cell_data fc;
+  fc.id = "fastsim_h2fc";
+  fc.max_net_W = 114.0 * units::kW * k.motor_scale;
+  fc.gross_fraction = {0.0, 0.005, 0.015, 0.04, 0.06, 0.10, 0.14, 0.20, 0.40, 0.60, 0.80, 1.00};
+  fc.efficiency = {0.10, 0.30, 0.36, 0.45, 0.50, 0.56, 0.58, 0.60, 0.58, 0.57, 0.55, 0.54};
+  fc.aux_base_W = 200.0;  // the part's own auxiliaries exercised too
+  fc.aux_fraction = 0.05;
+  stepped_gearbox<1> reduction{{1.0}, {0.0}, {0.98}, motor.max_speed() * k.body.wheel_radius_m / (180.0 * units::kmh) *
+                                                          k.final_drive_scale, 1.0};
+  parts::fuel_cell_load_following control;
+  control.soc_target = std::clamp(0.5 * (k.soc_min + k.soc_max), 0.05, 0.95);
+  control.soc_low = std::min(control.soc_target - 0.01, k.soc_min + 0.05);
+  control.soc_low = std::max(control.soc_low, 0.0);
+  return {{"fuel_cell", k.body, k.initial_soc},
+          parts::wheels{33.0 * units::kW},
+          parts::chain(parts::stepped_transmission<stepped_gearbox<1>, least_power_gear>{reduction, least_power_gear{1.0}}),
+          parts::electric_machine<map_motor>{motor},
+          parts::dc_bus(measured_pack(shared_vehicle_data().nimh, 34, k), parts::bus_accessories{k.accessory_W},
+                        parts::fuel_cell_stack(fc)),
+          control};
 }
 
 /// The mid-size P2 and two-motor hybrids of examples/vehicles/composed_hybrids.hpp: 1650 kg, Cd 0.28,

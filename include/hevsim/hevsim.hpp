@@ -41,6 +41,7 @@
 #include <hevsim/parts/coupler_drive.hpp>
 #include <hevsim/parts/electric_machine.hpp>
 #include <hevsim/parts/engine_drive.hpp>
+#include <hevsim/parts/engine_use.hpp>
 #include <hevsim/parts/fuel_cell.hpp>
 #include <hevsim/parts/genset.hpp>
 #include <hevsim/parts/p2_drive.hpp>

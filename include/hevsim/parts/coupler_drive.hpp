@@ -6,8 +6,8 @@
 /// at that speed and the clutch slips when driving, or opens when coasting
 /// (the brakes take the wheels' power). The energy manager commands the
 /// engine's power; the motor takes the rest within its envelope. A braking
-/// demand the motor cannot absorb first throttles the engine back, then
-/// goes to the friction brakes.
+/// demand the motor cannot absorb first throttles the engine back; what the
+/// shaft still cannot take or give is left at the wheels (limit_at_wheels).
 #include <boost/hana/define_struct.hpp>
 
 #include <algorithm>
@@ -18,6 +18,7 @@
 #include <hevsim/components/map_engine.hpp>
 #include <hevsim/components/map_motor.hpp>
 #include <hevsim/parts/control.hpp>
+#include <hevsim/parts/engine_use.hpp>
 #include <hevsim/parts/part.hpp>
 
 namespace hevsim::parts {
@@ -28,6 +29,8 @@ struct coupler_preview {
   double shaft_W = 0.0;      ///< power the shaft must deliver (after clutch slip; 0 when open)
   double slip_W = 0.0;       ///< clutch slip at launch
   bool open = false;         ///< the clutch is open (at rest or coasting below its speed)
+  double gearbox_in_rad_s = 0.0;  ///< the chain's demand at the gearbox input
+  double gearbox_in_W = 0.0;
   [[nodiscard]] static constexpr double bus_W() noexcept { return 0.0; }  ///< decided by the command
 };
 
@@ -73,6 +76,8 @@ struct coupler_drive {
   [[nodiscard]] coupler_preview preview(const step_context& ctx, const shaft& in) const noexcept {
     coupler_preview v;
     const double w_in = in.speed_rad_s, gb_in = in.power_W;
+    v.gearbox_in_rad_s = w_in;
+    v.gearbox_in_W = gb_in;
     v.shaft_rad_s = std::max(w_in, min_shaft_speed_rad_s);
     v.shaft_W = gb_in;
     if (ctx.moving && w_in < min_shaft_speed_rad_s && gb_in > 0.0) {
@@ -87,9 +92,10 @@ struct coupler_drive {
   }
 
   template <class Driveline>
-  double solve(const step_context& ctx, state_type& s, const coupler_preview& v, const source_command& cmd,
+  double solve(const step_context& ctx, state_type& s, const coupler_preview& first, const source_command& cmd,
                Driveline& dl, part_io<coupler_drive> io) const noexcept {
     auto& b = io.book;
+    coupler_preview v = first;
     if (v.open && ctx.moving && dl.wheel_W() < 0.0) {
       // Coasting with the clutch open: the brakes take it at the wheels.
       b.flows.sinks.brakes += -dl.wheel_W();
@@ -97,59 +103,48 @@ struct coupler_drive {
     }
     const double w_s = v.shaft_rad_s;
     double t_e = 0.0;
-    if (cmd.mode == engine_mode::deliver) {
-      t_e = cmd.power_W / w_s;
-      const double t_max = engine.max_torque(w_s);
-      if (t_e > t_max) {
-        b.events.engine_torque_limited = true;
-        b.events.engine_torque_excess_Nm = t_e - t_max;
-        t_e = t_max;
-      }
-    }
+    if (cmd.mode == engine_mode::deliver) t_e = within_full_load(engine, w_s, cmd.power_W / w_s, b.events);
     double p_eng = t_e * w_s;
 
-    // The motor takes the rest, within its envelope.
+    // The motor takes the rest, within its envelope; a charge it cannot
+    // absorb first throttles the engine back.
     const double w_m = w_s * motor_ratio;
     double t_m = (v.shaft_W - p_eng) / w_m;
     const double t_hi = motor.max_torque(w_m), t_lo = motor.min_torque(w_m);
-    if (t_m > t_hi) {
+    if (t_m > t_hi || t_m < t_lo) {
       b.events.motor_torque_limited = true;
-      b.events.motor_torque_excess_Nm = t_m - t_hi;
-      b.flows.sources.unserved += (t_m - t_hi) * w_m;
-      t_m = t_hi;
-    } else if (t_m < t_lo) {
-      b.events.motor_torque_limited = true;
-      b.events.motor_torque_excess_Nm = t_lo - t_m;
-      double excess = (t_lo - t_m) * w_m;
-      const double cut = std::min(excess, p_eng);
-      p_eng -= cut;
-      t_e = p_eng / w_s;
-      excess -= cut;
-      b.flows.sinks.brakes += excess;
-      t_m = t_lo;
+      b.events.motor_torque_excess_Nm = t_m > t_hi ? t_m - t_hi : t_lo - t_m;
+      const double t_lim = t_m > t_hi ? t_hi : t_lo;
+      if (t_m < t_lo) {
+        const double cut = std::min((t_lo - t_m) * w_m, p_eng);
+        p_eng -= cut;
+        t_e = p_eng / w_s;
+      }
+      // What the shaft can carry with the motor at its limit, as the chain sees it.
+      const double achievable_shaft = p_eng + t_lim * w_m;
+      const bool beyond = t_m > t_hi ? achievable_shaft < v.shaft_W : achievable_shaft > v.shaft_W;
+      if (beyond && !v.open && achievable_shaft * v.shaft_W > 0.0) {
+        const shaft in = limit_at_wheels(dl, {first.gearbox_in_rad_s, first.gearbox_in_W},
+                                         first.gearbox_in_W * (achievable_shaft / v.shaft_W), b);
+        v = preview(ctx, in);
+      }
+      t_m = std::clamp((v.shaft_W - p_eng) / w_m, t_lo, t_hi);
+      const double rest = v.shaft_W - p_eng - t_m * w_m;  // a sliver of round-off, at the shaft
+      if (rest > 0.0) b.flows.sources.unserved += rest;
+      else b.flows.sinks.brakes += -rest;
     }
     // At rest with nothing to do the machine is stopped (no idle losses).
     const bool turning = ctx.moving || p_eng > 0.0 || t_m != 0.0;
     const motor_point mp = turning ? motor.run(w_m, t_m) : motor_point{0, 0, 0, 0, false, false};
     b.events.motor_map_outside = b.events.motor_map_outside || mp.outside_map;
 
-    double fuel = 0.0;
-    if (is_running(cmd.mode)) {
-      const engine_fuel ef = engine.fuel(w_s, t_e);
-      fuel = ef.fuel_W;
-      b.events.engine_map_clamped = ef.outside_map;
-      if (ctx.cycle.cold_start) fuel *= cold_start.factor(s.engine_run_s);
-      s.engine_run_s += ctx.dt_s;
-      b.events.engine_on = true;
-    }
-    HEVSIM_LOSS(fuel - p_eng, fuel);
+    const double fuel =
+        is_running(cmd.mode) ? running_engine_fuel(engine, cold_start, s.engine_run_s, ctx, w_s, t_e, b.events).fuel_W : 0.0;
     HEVSIM_LOSS(v.slip_W, v.shaft_W);
     HEVSIM_LOSS(mp.electrical_W - mp.mechanical_W, mp.mechanical_W);
-    b.flows.sources.fuel += fuel;
-    b.flows.sinks.engine_loss += fuel - p_eng;
+    book_engine(b, fuel, p_eng);
     b.flows.sinks.clutch += v.slip_W;
     b.flows.sinks.motor_loss += mp.electrical_W - mp.mechanical_W;
-    b.crank_W += p_eng;
     b.motor_electrical_W += mp.electrical_W;
     auto& g = io.signals;
     g.shaft_rad_s = w_s;

@@ -17,6 +17,7 @@ namespace hevsim::parts {
 /// operating point within its envelope, and what the envelope cut off.
 struct machine_preview {
   double speed_rad_s = 0.0;
+  double demand_W = 0.0;          ///< power asked at the shaft
   double torque_Nm = 0.0;         ///< within the envelope
   motor_point point{0, 0, 0, 0, false, false};
   double excess_Nm = 0.0;         ///< demand beyond the envelope, N·m
@@ -53,12 +54,12 @@ struct electric_machine {
   [[nodiscard]] const M& mover() const noexcept { return machine; }
 
   /// Limits phase: the torque envelope at the demanded speed. Beyond it the
-  /// machine delivers its limit; the rest is missed (driving) or left to
-  /// the friction brakes (braking), at the machine's shaft.
+  /// machine delivers its limit; `solve` leaves the rest at the wheels.
   [[nodiscard]] machine_preview preview(const step_context& ctx, const shaft& in) const noexcept {
     machine_preview v;
     if (!ctx.moving) return v;
     v.speed_rad_s = in.speed_rad_s;
+    v.demand_W = in.power_W;
     v.torque_Nm = in.power_W / in.speed_rad_s;
     const double t_hi = machine.max_torque(v.speed_rad_s), t_lo = machine.min_torque(v.speed_rad_s);
     if (v.torque_Nm > t_hi) {
@@ -74,15 +75,22 @@ struct electric_machine {
     return v;
   }
 
-  /// Solve phase: books the previewed point; returns the power drawn from
-  /// the bus (W, < 0 when generating).
+  /// Solve phase: books the operating point; returns the power drawn from
+  /// the bus (W, < 0 when generating). A demand beyond the envelope is met
+  /// at the envelope: the chain carries only that, and what the wheels
+  /// asked beyond it is not delivered (driving) or braked (braking) there.
   template <class Driveline>
-  double solve(const step_context&, no_state&, const machine_preview& v, const source_command&, Driveline&,
+  double solve(const step_context& ctx, no_state&, const machine_preview& first, const source_command&, Driveline& dl,
                part_io<electric_machine> io) const noexcept {
     auto& b = io.book;
-    if (v.excess_Nm > 0.0) {
+    machine_preview v = first;
+    if (first.excess_Nm > 0.0) {
       b.events.motor_torque_limited = true;
-      b.events.motor_torque_excess_Nm = v.excess_Nm;
+      b.events.motor_torque_excess_Nm = first.excess_Nm;
+      const double achievable = first.torque_Nm * first.speed_rad_s;
+      if (achievable * first.demand_W > 0.0)
+        v = preview(ctx, limit_at_wheels(dl, {first.speed_rad_s, first.demand_W}, achievable, b));
+      // Round-off (or a limit of the other sign) can leave a sliver beyond the envelope: booked at the shaft.
     }
     b.events.motor_map_outside = b.events.motor_map_outside || v.point.outside_map;
     b.flows.sources.unserved += v.missed_W;

@@ -21,6 +21,7 @@
 #include <hevsim/components/cold_start.hpp>
 #include <hevsim/components/map_engine.hpp>
 #include <hevsim/parts/control.hpp>
+#include <hevsim/parts/engine_use.hpp>
 #include <hevsim/parts/part.hpp>
 
 namespace hevsim::parts {
@@ -117,33 +118,22 @@ struct engine_drive {
     }
 
     double torque = w_e > 0.0 ? shaft_W / w_e : 0.0;
-    if (w_e > 0.0) {
-      const double t_max = engine.max_torque(w_e);
-      if (torque > t_max) {  // full load: deliver what the engine can, count the rest
-        b.events.engine_torque_limited = true;
-        b.events.engine_torque_excess_Nm = torque - t_max;
-        b.flows.sources.unserved += (torque - t_max) * w_e;
-        torque = t_max;
-      }
+    if (w_e > 0.0) {  // full load: deliver what the engine can, count the rest as not delivered
+      const double held = within_full_load(engine, w_e, torque, b.events);
+      if (held < torque) b.flows.sources.unserved += (torque - held) * w_e;
+      torque = held;
     }
     const double crank = torque * w_e;
     double fuel = 0.0;
     if (w_e > 0.0) {
-      const engine_fuel ef = engine.fuel(w_e, torque);
+      const engine_fuel ef = running_engine_fuel(engine, cold_start, s.engine_run_s, ctx, w_e, torque, b.events);
       fuel = ef.fuel_W;  // zero at or below the closed-throttle torque (fuel cut)
       b.events.engine_map_extrapolated = ef.extrapolated && torque > 0.0;
-      b.events.engine_map_clamped = ef.outside_map;
-      if (ctx.cycle.cold_start) fuel *= cold_start.factor(s.engine_run_s);
-      s.engine_run_s += ctx.dt_s;
-      b.events.engine_on = true;
     }
-    HEVSIM_LOSS(fuel - crank, fuel);
     HEVSIM_LOSS(slip, shaft_W);
-    b.flows.sources.fuel += fuel;
-    b.flows.sinks.engine_loss += fuel - crank;
+    book_engine(b, fuel, crank);
     b.flows.sinks.clutch += slip;
     b.flows.sinks.accessories += acc;
-    b.crank_W += crank;
     io.signals.speed_rad_s = w_e;
     io.signals.torque_Nm = torque;
     io.signals.crank_W = crank;

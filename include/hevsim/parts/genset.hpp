@@ -12,6 +12,7 @@
 #include <hevsim/components/map_motor.hpp>
 #include <hevsim/control/thermostat.hpp>
 #include <hevsim/parts/control.hpp>
+#include <hevsim/parts/engine_use.hpp>
 #include <hevsim/parts/part.hpp>
 
 namespace hevsim::parts {
@@ -47,35 +48,23 @@ struct genset {
                              part_io<genset> io) const noexcept {
     auto& b = io.book;
     double w_e = 0.0, t_e = 0.0, fuel = 0.0;
-    if (cmd.mode == engine_mode::idle) {
+    if (cmd.mode == engine_mode::deliver) {
+      w_e = cmd.speed_rad_s;
+      t_e = within_full_load(engine, w_e, cmd.power_W / w_e, b.events);  // the set point held at full load
+      fuel = running_engine_fuel(engine, cold_start, s.engine_run_s, ctx, w_e, t_e, b.events).fuel_W;
+    } else if (cmd.mode == engine_mode::idle) {
+      // The map's no-load fuel at idle (below its torque axis by design: no map edge counted).
       w_e = engine.idle_speed();
       fuel = engine.fuel(w_e, 0.0).fuel_W;
-    } else if (cmd.mode == engine_mode::deliver) {
-      w_e = cmd.speed_rad_s;
-      t_e = cmd.power_W / w_e;
-      const double t_max = engine.max_torque(w_e);
-      if (t_e > t_max) {  // full load: the set point is held at the curve
-        b.events.engine_torque_limited = true;
-        b.events.engine_torque_excess_Nm = t_e - t_max;
-        t_e = t_max;
-      }
-      const engine_fuel ef = engine.fuel(w_e, t_e);
-      fuel = ef.fuel_W;
-      b.events.engine_map_clamped = ef.outside_map;
-    }
-    if (is_running(cmd.mode)) {
       if (ctx.cycle.cold_start) fuel *= cold_start.factor(s.engine_run_s);
       s.engine_run_s += ctx.dt_s;
       b.events.engine_on = true;
     }
     const double p_eng = t_e * w_e;
     const double gen = p_eng * generator.efficiency();
-    HEVSIM_LOSS(fuel - p_eng, fuel);
     HEVSIM_LOSS(p_eng - gen, p_eng);
-    b.flows.sources.fuel += fuel;
-    b.flows.sinks.engine_loss += fuel - p_eng;
+    book_engine(b, fuel, p_eng);
     b.flows.sinks.generator_loss += p_eng - gen;
-    b.crank_W += p_eng;
     io.signals.mode = static_cast<double>(cmd.mode);
     io.signals.engine_rad_s = w_e;
     io.signals.engine_Nm = t_e;

@@ -19,6 +19,7 @@
 #include <hevsim/components/map_engine.hpp>
 #include <hevsim/components/map_motor.hpp>
 #include <hevsim/parts/control.hpp>
+#include <hevsim/parts/engine_use.hpp>
 #include <hevsim/parts/part.hpp>
 
 namespace hevsim::parts {
@@ -78,16 +79,7 @@ struct p2_drive {
     const bool coupled = cmd.mode == engine_mode::deliver && v.engine_max_W > 0.0;
     const engine_mode mode = coupled ? engine_mode::deliver : is_running(cmd.mode) ? engine_mode::idle : engine_mode::off;
     const double w_e = coupled ? in.speed_rad_s : is_running(mode) ? engine.idle_speed() : 0.0;
-    double t_e = 0.0;
-    if (coupled) {
-      t_e = std::max(cmd.power_W, 0.0) / w_e;
-      const double t_max = engine.max_torque(w_e);
-      if (t_e > t_max) {  // the manager asked beyond full load: held at the curve
-        b.events.engine_torque_limited = true;
-        b.events.engine_torque_excess_Nm = t_e - t_max;
-        t_e = t_max;
-      }
-    }
+    double t_e = coupled ? within_full_load(engine, w_e, std::max(cmd.power_W, 0.0) / w_e, b.events) : 0.0;
     double p_eng = t_e * w_e;  // 0 unless coupled
 
     // The motor takes the rest within its envelope; beyond it the wheels keep the rest.
@@ -95,44 +87,17 @@ struct p2_drive {
     double t_m = 0.0;
     motor_point mp{0, 0, 0, 0, false, false};
     if (ctx.moving) {
-      t_m = (in.power_W - p_eng) / w_m;
-      const double t_hi = motor.max_torque(w_m), t_lo = motor.min_torque(w_m);
-      if (t_m > t_hi || t_m < t_lo) {
-        b.events.motor_torque_limited = true;
-        const double t_lim = t_m > t_hi ? t_hi : t_lo;
-        b.events.motor_torque_excess_Nm = std::abs(t_m - t_lim);
-        if (t_m < t_lo && p_eng > 0.0) {  // charging beyond the motor: throttle the engine back first
-          p_eng = std::max(0.0, in.power_W - t_lo * w_m);
-          t_e = p_eng / w_e;
-        }
-        const double achievable = p_eng + t_lim * w_m;
-        if ((t_m > t_hi && achievable < in.power_W) || (t_m < t_lo && achievable > in.power_W))
-          in = in.power_W != 0.0 && achievable * in.power_W > 0.0 ? limit_at_wheels(dl, in, achievable, b) : in;
-        t_m = std::clamp((in.power_W - p_eng) / w_m, t_lo, t_hi);
-        // What rounding leaves beyond the envelope is booked at the shaft.
-        const double rest = in.power_W - p_eng - t_m * w_m;
-        if (rest > 0.0) b.flows.sources.unserved += rest;
-        else b.flows.sinks.brakes += -rest;
-      }
+      t_m = rest_within_envelope(dl, in, p_eng, true, w_m, motor.min_torque(w_m), motor.max_torque(w_m), b);
+      if (coupled) t_e = p_eng / w_e;  // throttled back if the motor could not absorb the charge
       mp = motor.run(w_m, t_m);
       b.events.motor_map_outside = b.events.motor_map_outside || mp.outside_map;
     }
 
-    double fuel = 0.0;
-    if (is_running(mode)) {
-      const engine_fuel ef = engine.fuel(w_e, t_e);
-      fuel = ef.fuel_W;
-      b.events.engine_map_clamped = ef.outside_map;
-      if (ctx.cycle.cold_start) fuel *= cold_start.factor(s.engine_run_s);
-      s.engine_run_s += ctx.dt_s;
-      b.events.engine_on = true;
-    }
-    HEVSIM_LOSS(fuel - p_eng, fuel);
+    const double fuel =
+        is_running(mode) ? running_engine_fuel(engine, cold_start, s.engine_run_s, ctx, w_e, t_e, b.events).fuel_W : 0.0;
     HEVSIM_LOSS(mp.electrical_W - mp.mechanical_W, mp.mechanical_W);
-    b.flows.sources.fuel += fuel;
-    b.flows.sinks.engine_loss += fuel - p_eng;
+    book_engine(b, fuel, p_eng);
     b.flows.sinks.motor_loss += mp.electrical_W - mp.mechanical_W;
-    b.crank_W += p_eng;
     b.motor_electrical_W += mp.electrical_W;
     auto& g = io.signals;
     g.shaft_rad_s = in.speed_rad_s;

@@ -17,6 +17,7 @@
 #include <hevsim/components/map_motor.hpp>
 #include <hevsim/components/planetary.hpp>
 #include <hevsim/parts/control.hpp>
+#include <hevsim/parts/engine_use.hpp>
 #include <hevsim/parts/part.hpp>
 
 namespace hevsim::parts {
@@ -81,9 +82,10 @@ struct planetary_drive {
   }
 
   template <class Driveline>
-  double solve(const step_context& ctx, state_type& s, const planetary_preview& v, const source_command& cmd,
-               Driveline&, part_io<planetary_drive> io) const noexcept {
+  double solve(const step_context& ctx, state_type& s, const planetary_preview& first, const source_command& cmd,
+               Driveline& dl, part_io<planetary_drive> io) const noexcept {
     auto& b = io.book;
+    planetary_preview v = first;
     const auto& pg = planetary;
     const double w_r = v.ring_rad_s;
     const bool on = cmd.mode == engine_mode::deliver;
@@ -105,50 +107,41 @@ struct planetary_drive {
     const auto split = pg.split(t_e);
     const double p_eng = t_e * w_e;
 
-    // MG2 takes the rest of the ring torque, within its envelope.
+    // MG2 takes the rest of the ring torque, within its envelope; beyond it
+    // the wheels keep the rest (limit_at_wheels).
     double t_m = ctx.moving ? v.ring_W / w_r + split.ring_Nm : 0.0;
     if (ctx.moving) {
       const double t_hi = mg2.max_torque(w_r), t_lo = mg2.min_torque(w_r);
-      if (t_m > t_hi) {
+      if (t_m > t_hi || t_m < t_lo) {
         b.events.motor_torque_limited = true;
-        b.events.motor_torque_excess_Nm = t_m - t_hi;
-        b.flows.sources.unserved += (t_m - t_hi) * w_r;
-        t_m = t_hi;
-      } else if (t_m < t_lo) {
-        b.events.motor_torque_limited = true;
-        b.events.motor_torque_excess_Nm = t_lo - t_m;
-        b.flows.sinks.brakes += (t_lo - t_m) * w_r;
-        t_m = t_lo;
+        b.events.motor_torque_excess_Nm = t_m > t_hi ? t_m - t_hi : t_lo - t_m;
+        const double t_lim = t_m > t_hi ? t_hi : t_lo;
+        const double achievable = (t_lim - split.ring_Nm) * w_r;  // ring power with MG2 at its limit
+        if (achievable * v.ring_W > 0.0 && std::abs(achievable) < std::abs(v.ring_W))
+          v.ring_W = limit_at_wheels(dl, {w_r, v.ring_W}, achievable, b).power_W;
+        t_m = std::clamp(v.ring_W / w_r + split.ring_Nm, t_lo, t_hi);
+        const double rest = v.ring_W - (t_m - split.ring_Nm) * w_r;  // round-off, or a limit of the other sign, at the ring
+        if (rest > 0.0) b.flows.sources.unserved += rest;
+        else b.flows.sinks.brakes += -rest;
       }
     }
     const motor_point m2 = ctx.moving ? mg2.run(w_r, t_m) : motor_point{0, 0, 0, 0, false, false};
     const motor_point m1 = on ? mg1.run(w_s, split.sun_Nm) : motor_point{0, 0, 0, 0, false, false};
     b.events.motor_map_outside = b.events.motor_map_outside || m2.outside_map || m1.outside_map;
 
-    double fuel = 0.0;
-    if (on) {
-      const engine_fuel ef = engine.fuel(w_e, t_e);
-      fuel = ef.fuel_W;
-      b.events.engine_map_clamped = ef.outside_map;
-      if (ctx.cycle.cold_start) fuel *= cold_start.factor(s.engine_run_s);
-      s.engine_run_s += ctx.dt_s;
-      b.events.engine_on = true;
-    }
+    const double fuel = on ? running_engine_fuel(engine, cold_start, s.engine_run_s, ctx, w_e, t_e, b.events).fuel_W : 0.0;
     b.events.engine_speed_violation = on && (w_e > engine_max_speed_rad_s || w_e < engine.idle_speed());
     b.events.mg1_speed_violation = std::abs(w_s) > mg1_max_speed_rad_s * (1.0 + 1e-9);  // held at the limit is not over it
     b.events.mg2_speed_violation = w_r > mg2.max_speed();
 
     const double gear_loss = pg.loss_W(t_e, w_e, w_r);
-    HEVSIM_LOSS(fuel - p_eng, fuel);
     HEVSIM_LOSS(gear_loss, p_eng);
     HEVSIM_LOSS(m1.electrical_W - m1.mechanical_W, m1.mechanical_W);
     HEVSIM_LOSS(m2.electrical_W - m2.mechanical_W, m2.mechanical_W);
-    b.flows.sources.fuel += fuel;
-    b.flows.sinks.engine_loss += fuel - p_eng;
+    book_engine(b, fuel, p_eng);
     b.flows.sinks.gearbox += gear_loss;
     b.flows.sinks.generator_loss += m1.electrical_W - m1.mechanical_W;
     b.flows.sinks.motor_loss += m2.electrical_W - m2.mechanical_W;
-    b.crank_W += p_eng;
     b.motor_electrical_W += m2.electrical_W + m1.electrical_W;
 
     auto& g = io.signals;

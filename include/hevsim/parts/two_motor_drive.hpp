@@ -22,6 +22,7 @@
 #include <hevsim/components/map_engine.hpp>
 #include <hevsim/components/map_motor.hpp>
 #include <hevsim/parts/control.hpp>
+#include <hevsim/parts/engine_use.hpp>
 #include <hevsim/parts/part.hpp>
 
 namespace hevsim::parts {
@@ -107,56 +108,29 @@ struct two_motor_drive {
       m1 = mg1.run(w_g, t_g);
     }
     double p_eng = t_e * w_e;
-    const double to_shaft = locked ? p_eng : 0.0;  // engine power on the MG2 shaft
+    double to_shaft = locked ? p_eng : 0.0;  // engine power on the MG2 shaft
 
     // MG2 takes the rest within its envelope; beyond it the wheels keep the rest.
     const double w_m = in.speed_rad_s;
     double t_m = 0.0;
     motor_point m2{0, 0, 0, 0, false, false};
     if (ctx.moving) {
-      t_m = (in.power_W - to_shaft) / w_m;
-      const double t_hi = mg2.max_torque(w_m), t_lo = mg2.min_torque(w_m);
-      if (t_m > t_hi || t_m < t_lo) {
-        b.events.motor_torque_limited = true;
-        const double t_lim = t_m > t_hi ? t_hi : t_lo;
-        b.events.motor_torque_excess_Nm = std::abs(t_m - t_lim);
-        double engine_part = to_shaft;
-        if (t_m < t_lo && locked && p_eng > 0.0) {  // charging beyond MG2: throttle the engine back first
-          p_eng = std::max(0.0, in.power_W - t_lo * w_m);
-          t_e = p_eng / w_e;
-          engine_part = p_eng;
-        }
-        const double achievable = engine_part + t_lim * w_m;
-        if (in.power_W != 0.0 && achievable * in.power_W > 0.0 &&
-            ((t_m > t_hi && achievable < in.power_W) || (t_m < t_lo && achievable > in.power_W)))
-          in = limit_at_wheels(dl, in, achievable, b);
-        t_m = std::clamp((in.power_W - engine_part) / w_m, t_lo, t_hi);
-        const double rest = in.power_W - engine_part - t_m * w_m;  // what rounding leaves, at the shaft
-        if (rest > 0.0) b.flows.sources.unserved += rest;
-        else b.flows.sinks.brakes += -rest;
+      t_m = rest_within_envelope(dl, in, to_shaft, locked, w_m, mg2.min_torque(w_m), mg2.max_torque(w_m), b);
+      if (locked && to_shaft != p_eng) {  // throttled back: MG2 could not absorb the charge
+        p_eng = to_shaft;
+        t_e = p_eng / w_e;
       }
       m2 = mg2.run(w_m, t_m);
     }
     b.events.motor_map_outside = b.events.motor_map_outside || m1.outside_map || m2.outside_map;
 
-    double fuel = 0.0;
-    if (on) {
-      const engine_fuel ef = engine.fuel(w_e, t_e);
-      fuel = ef.fuel_W;
-      b.events.engine_map_clamped = ef.outside_map;
-      if (ctx.cycle.cold_start) fuel *= cold_start.factor(s.engine_run_s);
-      s.engine_run_s += ctx.dt_s;
-      b.events.engine_on = true;
-    }
-    HEVSIM_LOSS(fuel - p_eng, fuel);
+    const double fuel = on ? running_engine_fuel(engine, cold_start, s.engine_run_s, ctx, w_e, t_e, b.events).fuel_W : 0.0;
     HEVSIM_LOSS(m1.electrical_W - m1.mechanical_W, m1.mechanical_W);
     HEVSIM_LOSS(m2.electrical_W - m2.mechanical_W, m2.mechanical_W);
-    b.flows.sources.fuel += fuel;
-    b.flows.sinks.engine_loss += fuel - p_eng;
+    book_engine(b, fuel, p_eng);
     // In series the engine's crankshaft power goes into MG1: its loss is what it does not put on the bus.
     b.flows.sinks.generator_loss += m1.electrical_W - m1.mechanical_W;
     b.flows.sinks.motor_loss += m2.electrical_W - m2.mechanical_W;
-    b.crank_W += p_eng;
     b.motor_electrical_W += m2.electrical_W;
 
     auto& g = io.signals;

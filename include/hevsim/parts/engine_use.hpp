@@ -1,0 +1,79 @@
+#pragma once
+/// @file
+/// What every part that holds an engine does with it, written once: hold a
+/// torque demand at the full-load curve, burn the map's fuel (times the
+/// cold-start factor on a cold-start cycle, by the engine's running time),
+/// and book fuel, engine loss and crankshaft power. Also the motor that
+/// takes the rest of a shaft's demand within its envelope, leaving what it
+/// cannot meet at the wheels.
+#include <algorithm>
+#include <cmath>
+
+#include <hevsim/components/map_engine.hpp>
+#include <hevsim/parts/part.hpp>
+
+namespace hevsim::parts {
+
+/// A torque demand held at the engine's full-load curve at `speed_rad_s`;
+/// a demand above it raises engine_torque_limited with its excess.
+template <class Engine>
+[[nodiscard]] double within_full_load(const Engine& engine, double speed_rad_s, double torque_Nm,
+                                      step_events& ev) noexcept {
+  const double t_max = engine.max_torque(speed_rad_s);
+  if (torque_Nm <= t_max) return torque_Nm;
+  ev.engine_torque_limited = true;
+  ev.engine_torque_excess_Nm = torque_Nm - t_max;
+  return t_max;
+}
+
+/// The fuel power of a running engine at (ω, T), W: the map's (zero at or
+/// below the closed-throttle torque), times the cold-start factor on a
+/// cold-start cycle; advances the running time and raises engine_on and the
+/// map-edge event.
+template <class Engine, class ColdStart>
+[[nodiscard]] engine_fuel running_engine_fuel(const Engine& engine, const ColdStart& cold_start, double& running_s,
+                                              const step_context& ctx, double speed_rad_s, double torque_Nm,
+                                              step_events& ev) noexcept {
+  engine_fuel ef = engine.fuel(speed_rad_s, torque_Nm);
+  ev.engine_map_clamped = ef.outside_map;
+  if (ctx.cycle.cold_start) ef.fuel_W *= cold_start.factor(running_s);
+  running_s += ctx.dt_s;
+  ev.engine_on = true;
+  return ef;
+}
+
+/// Books an engine's step: fuel in, crankshaft power out, the rest lost.
+inline void book_engine(step_book& b, double fuel_W, double crank_W) noexcept {
+  HEVSIM_LOSS(fuel_W - crank_W, fuel_W);
+  b.flows.sources.fuel += fuel_W;
+  b.flows.sinks.engine_loss += fuel_W - crank_W;
+  b.crank_W += crank_W;
+}
+
+/// A machine on a shaft that takes the rest of the shaft's demand `in`
+/// beside `other_W` (an engine on the same shaft), within its envelope
+/// [t_lo, t_hi] at its speed `w_m` (shaft speed × a fixed ratio). Beyond the
+/// envelope: a charge the machine cannot absorb first throttles the other
+/// source back (where `cut_other`); what the shaft then still cannot carry
+/// is left at the wheels (limit_at_wheels, which updates `in`); a sliver of
+/// round-off is booked at the shaft. Returns the machine's torque.
+template <class Driveline>
+double rest_within_envelope(Driveline& dl, shaft& in, double& other_W, bool cut_other, double w_m, double t_lo,
+                            double t_hi, step_book& b) noexcept {
+  double t_m = (in.power_W - other_W) / w_m;
+  if (t_m <= t_hi && t_m >= t_lo) return t_m;
+  const double t_lim = t_m > t_hi ? t_hi : t_lo;
+  b.events.motor_torque_limited = true;
+  b.events.motor_torque_excess_Nm = std::abs(t_m - t_lim);
+  if (t_m < t_lo && cut_other && other_W > 0.0) other_W = std::max(0.0, in.power_W - t_lo * w_m);
+  const double achievable = other_W + t_lim * w_m;
+  const bool beyond = t_m > t_hi ? achievable < in.power_W : achievable > in.power_W;
+  if (beyond && achievable * in.power_W > 0.0) in = limit_at_wheels(dl, in, achievable, b);
+  t_m = std::clamp((in.power_W - other_W) / w_m, t_lo, t_hi);
+  const double rest = in.power_W - other_W - t_m * w_m;
+  if (rest > 0.0) b.flows.sources.unserved += rest;
+  else b.flows.sinks.brakes += -rest;
+  return t_m;
+}
+
+}  // namespace hevsim::parts

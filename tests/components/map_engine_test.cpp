@@ -307,3 +307,12 @@ TEST_CASE("map_engine: the Saturn map gives plausible spark-ignition efficiencie
   CHECK(e.efficiency_grid().minCoeff() >= 0.0);
   CHECK(e.map_torque_max() == doctest::Approx(171.6));  // last torque-axis value in the file
 }
+
+TEST_CASE("map_engine: peak_brake_efficiency is the best grid point at or below full load") {
+  // Grid efficiencies 0.25, 0.25, 0.30 and 1/3 (the test above); all four lie within full load.
+  CHECK(hevsim::peak_brake_efficiency(hand_engine()) == doctest::Approx(1.0 / 3.0));
+  // Full load 20 N·m at 200 rad/s leaves (30 N·m, 200 rad/s) out: the best is 0.30 at 100 rad/s.
+  engine_map_data d = hand_map();
+  d.max_torque_Nm = vec({50.0, 20.0});
+  CHECK(hevsim::peak_brake_efficiency(map_engine<linear_interp>(d, {90.0})) == doctest::Approx(0.30));
+}

@@ -275,3 +275,64 @@ TEST_CASE("map_motor: the constructor rejects an efficiency outside 0 to 1 namin
   o.overtorque_factor = 0.5;
   CHECK_THROWS_AS((void)map_motor(o), data_error);
 }
+
+// ---------------------------------------------------------------- current machines: scale_losses, peak_efficiency
+
+namespace {
+
+/// A hand machine: torque −100/0/50/100 N·m × speed 0/100/200 rad/s, η 0.9
+/// everywhere but 0.93 at (100 N·m, 100 rad/s) and 0.99 at (100 N·m,
+/// 200 rad/s), which lies outside the envelope (100, 100, 50 N·m at 0, 100,
+/// 200 rad/s; generating the mirror image).
+motor_map_data hand_machine() {
+  motor_map_data m;
+  m.id = "hand";
+  m.torque_Nm = hevsim_test::vec({-100.0, 0.0, 50.0, 100.0});
+  m.speed_rad_s = hevsim_test::vec({0.0, 100.0, 200.0});
+  m.efficiency = Eigen::MatrixXd::Constant(4, 3, 0.9);
+  m.efficiency(3, 1) = 0.93;
+  m.efficiency(3, 2) = 0.99;
+  m.curve_speed_rad_s = hevsim_test::vec({0.0, 100.0, 200.0});
+  m.max_torque_Nm = hevsim_test::vec({100.0, 100.0, 50.0});
+  m.max_regen_torque_Nm = hevsim_test::vec({-100.0, -100.0, -50.0});
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("scale_losses: the efficiency table gives k times the loss, motoring and generating") {
+  motor_map_data d = hand_machine();
+  d.efficiency(3, 1) = 0.9;
+  const map_motor m(scale_losses(d, 0.5));
+  // Motoring 100 N·m at 100 rad/s: 10 kW, loss 10 000·(1/0.9 − 1) = 1111.1 W before, 555.6 W after.
+  const motor_point p = m.run(100.0, 100.0);
+  CHECK(p.loss_W == rel(0.5 * 10000.0 * (1.0 / 0.9 - 1.0)));
+  CHECK(p.efficiency == rel(1.0 / (1.0 + 0.5 * (1.0 / 0.9 - 1.0))));  // 0.947368
+  // Generating −100 N·m at 100 rad/s: loss 10 000·(1 − 0.9) = 1000 W before, 500 W after (η 0.95).
+  const motor_point g = m.run(100.0, -100.0);
+  CHECK(g.loss_W == rel(500.0));
+  CHECK(g.electrical_W == rel(-9500.0));
+}
+
+TEST_CASE("scale_losses: the electrical table keeps its mechanical power and k times its loss") {
+  motor_map_data d = hand_machine();
+  Eigen::MatrixXd pe(4, 3);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 3; ++j) pe(i, j) = d.torque_Nm[i] * d.speed_rad_s[j] + 300.0;  // 300 W at every point
+  d.electrical_input_W = pe;
+  const map_motor m(scale_losses(d, 0.25));
+  CHECK(m.run(100.0, 100.0).electrical_W == rel(10000.0 + 75.0));
+  CHECK(m.run(200.0, -50.0).electrical_W == rel(-10000.0 + 75.0));
+  CHECK(m.run(100.0, 0.0).loss_W == rel(75.0));  // spinning loss at zero torque scales too
+}
+
+TEST_CASE("scale_losses: a factor outside 0 < k <= 1 is rejected with the machine's id") {
+  CHECK(hevsim_test::contains(hevsim_test::data_error_message([] { (void)scale_losses(hand_machine(), 0.0); }),
+                              "scale_losses(hand)"));
+  CHECK_THROWS_AS((void)scale_losses(hand_machine(), 1.5), data_error);
+}
+
+TEST_CASE("peak_efficiency: the best point inside the envelopes, not the one beyond them") {
+  // 0.99 at (100 N·m, 200 rad/s) is beyond the 50 N·m envelope there; 0.93 at 100 rad/s is inside.
+  CHECK(peak_efficiency(map_motor(hand_machine())) == rel(0.93));
+}

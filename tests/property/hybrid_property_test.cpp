@@ -15,6 +15,10 @@ TEST_CASE("property: parallel default-rules random vehicles keep every law") {
   check_random_vehicles(0x5eed0021, cases, futurecar98_knobs(), true, make_parallel<parallel_default>);
 }
 
+TEST_CASE("property: parallel efficient-manager random vehicles keep every law") {
+  check_random_vehicles(0x5eed0025, cases, futurecar98_knobs(), true, make_parallel_efficient);
+}
+
 TEST_CASE("property: parallel thesis-rules random vehicles keep every law") {
   check_random_vehicles(0x5eed0022, cases, futurecar98_knobs(), true, make_parallel<parallel_thesis>);
 }

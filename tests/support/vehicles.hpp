@@ -123,6 +123,9 @@ using series_default = series_hybrid<map_engine<linear_interp>, thesis_battery, 
 using series_thesis = series<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift, thermostat,
                              thesis_series_rules>;
 using parallel_default = parallel_hybrid<map_engine<linear_interp>, rint_battery, manual_gearbox_5, hysteresis_shift>;
+/// The builder's parallel hybrid: a box with drag and mesh losses, the efficient manager, warm-up by temperature.
+using parallel_efficient = parallel_hybrid<map_engine<linear_interp>, rint_battery, spin_mesh_gearbox<5>,
+                                           hysteresis_shift, parts::efficient_parallel_control, thermal_warm_up>;
 using parallel_thesis = parallel<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift,
                                  semi_load_following, thesis_parallel_rules>;
 using split_default = power_split_hybrid<map_engine<linear_interp>, map_motor, rint_battery>;
@@ -449,6 +452,36 @@ PT make_parallel(const vehicle_knobs& k) {
     return make_parallel_hybrid(p, map_engine<linear_interp>(d, {idle}), motor,
                                 measured_pack(shared_vehicle_data().hawker, 27, k), manual(tmax, k));
   }
+}
+
+/// The FutureCar's parts with the builder's parallel choices: the manual's
+/// ratios with CO2MPAS's drag and mesh constants (no converter), the
+/// efficient manager on the engine's best-efficiency torque, thermal warm-up.
+inline parallel_efficient make_parallel_efficient(const vehicle_knobs& k) {
+  using namespace detail_vehicles;
+  const map_motor motor = uqm_motor(k);
+  const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 1.6 * k.engine_scale);
+  const map_engine<linear_interp> engine(d, {idle});
+  const manual_gearbox_5 m = manual(shared_vehicle_data().uqm.torque_Nm.maxCoeff(), k);
+  spin_mesh_gearbox<5> g;
+  g.ratio = m.ratio;
+  const gearbox_loss_constants c = co2mpas_gearbox_losses(d.max_torque_Nm.maxCoeff(), false);
+  g.spin_Nm = c.spin_Nm;
+  g.spin_Nm_per_rpm = c.spin_Nm_per_rpm;
+  g.mesh_efficiency = c.mesh_efficiency;
+  g.final_drive_ratio = m.final_drive_ratio;
+  g.final_drive_efficiency = m.final_drive_efficiency;
+  parallel_common common;
+  common.initial_soc = k.initial_soc;
+  parts::efficient_parallel_control control;
+  control.best_torque = best_torque_curve(engine);
+  fit_soc_levels(control, k);
+  parallel_hybrid_params<hysteresis_shift, parts::efficient_parallel_control, thermal_warm_up> p{
+      "futurecar98_efficient", k.body, k.accessory_W, common, {}, control, {}};
+  p.shift.overspeed_rpm = units::to_rpm(motor.max_speed()) / common.motor_ratio;  // keep the motor in its map
+  p.cold_start.heat_capacity_J_per_K = 60e3 * d.displacement_L;
+  p.cold_start.displacement_m3 = d.displacement_L * 1e-3;
+  return make_parallel_hybrid(p, engine, motor, measured_pack(shared_vehicle_data().hawker, 27, k), g);
 }
 
 /// 1997 Toyota Prius from its measured parts: 1368 kg, Cd 0.30, A 1.746 m², Crr 0.009, wheel 0.287 m,

@@ -195,9 +195,37 @@ TEST_CASE("builder: a parallel hybrid with the EPA A/B/C road load keeps the coe
   CHECK(car.body().coastdown->a_N == doctest::Approx(30.0 * 4.4482216152605));
   CHECK(mentions(b, "road load: A/B/C used as given"));
   CHECK(mentions(b, "nominal voltage 200 V"));
-  // Starts of the SoC correction at 70 % and 85 % of the window 0.4-0.8.
-  CHECK(b.soc_start_a == doctest::Approx(0.68));
-  CHECK(b.soc_start_b == doctest::Approx(0.74));
+  // The efficient manager placed as the power split's: SoC levels at 1/2,
+  // 1/8 and 7/8 of the window 0.4-0.8, start and stop at 1/6 and 1/12 of
+  // 70 kW; the SoC correction starts at 1/2 and 3/4 of the window.
+  const auto& ctl = car.controller();
+  CHECK(ctl.soc_target == doctest::Approx(0.6));
+  CHECK(ctl.soc_low == doctest::Approx(0.45));
+  CHECK(ctl.soc_high == doctest::Approx(0.75));
+  CHECK(ctl.engine_on_W == doctest::Approx(70000.0 / 6.0));
+  CHECK(ctl.engine_off_W == doctest::Approx(70000.0 / 12.0));
+  CHECK(b.soc_start_a == doctest::Approx(0.6));
+  CHECK(b.soc_start_b == doctest::Approx(0.7));
+}
+
+TEST_CASE("builder: reference machines and the Atkinson engine get current peak efficiencies") {
+  const auto s = spec_of(with_base(R"("id": "p", "architecture": "power_split",
+      "engine": {"type": "atkinson", "rated_power_kW": 72}, "motor": {"rated_power_kW": 60},
+      "battery": {"energy_kWh": 1.3})")
+                             .c_str());
+  const built_vehicle b = build_vehicle(s, data_dir);
+  const auto& split = std::get<power_split_car>(b.powertrain).drive();
+  // The 1997 Prius maps peak at 0.912 (MG2) and 0.8645 (MG1, its efficiency
+  // table: the file's own figures); both are brought to 0.95.
+  CHECK(peak_efficiency(map_motor(io::load_motor_map(data_dir + "/maps/advisor_mc_prius_jpn_mg2.json"))) ==
+        doctest::Approx(0.912).epsilon(1e-3));
+  CHECK(peak_efficiency(split.mg2) == doctest::Approx(0.95));
+  CHECK(peak_efficiency(split.mg1) == doctest::Approx(0.95));
+  // The Mazda map peaks at 0.3703 (its file's derived figure); the built engine at 0.40.
+  CHECK(peak_brake_efficiency(split.engine) == doctest::Approx(0.40));
+  CHECK(mentions(b, "for a peak brake efficiency of 0.4 (the map's 0.37)"));
+  CHECK(mentions(b, "advisor_mc_prius_jpn_mg2: losses x"));
+  CHECK(mentions(b, "for a peak efficiency of 0.95 with its inverter (the map's 0.912)"));
 }
 
 TEST_CASE("builder: a gear count without a type is a data_error naming the file and field") {

@@ -145,4 +145,16 @@ class map_engine {
   Eigen::MatrixXd eff_;
 };
 
+/// Peak brake efficiency of an engine over the grid points of its map at or
+/// below full load.
+template <class Lookup>
+[[nodiscard]] double peak_brake_efficiency(const map_engine<Lookup>& e) noexcept {
+  const engine_map_data& d = e.data();
+  double best = 0.0;
+  for (Eigen::Index i = 0; i < d.torque_Nm.size(); ++i)
+    for (Eigen::Index j = 0; j < d.speed_rad_s.size(); ++j)
+      if (d.torque_Nm[i] <= e.max_torque(d.speed_rad_s[j])) best = std::max(best, e.efficiency_grid()(i, j));
+  return best;
+}
+
 }  // namespace hevsim

@@ -152,6 +152,50 @@ class map_motor {
   Eigen::MatrixXd pos_eff_;
 };
 
+/// The same machine with its losses × k at every point of its tables, k in
+/// (0, 1] (a better machine of the same shape; envelopes unchanged): on the
+/// electrical table P_e − P_m, on the efficiency table 1/η − 1 where the point
+/// motors (T·ω > 0) and 1 − η where it generates, so that either table gives
+/// k times the loss it gave.
+/// @throws data_error naming the machine if k is outside (0, 1].
+[[nodiscard]] inline motor_map_data scale_losses(motor_map_data m, double k) {
+  if (!(k > 0.0 && k <= 1.0))
+    throw data_error(detail::concat("scale_losses(", m.id, "): factor must be in (0, 1], is ", k));
+  for (Eigen::Index i = 0; i < m.torque_Nm.size(); ++i)
+    for (Eigen::Index j = 0; j < m.speed_rad_s.size(); ++j) {
+      const double pm = m.torque_Nm[i] * m.speed_rad_s[j];
+      double& eta = m.efficiency(i, j);
+      eta = pm < 0.0 ? 1.0 - k * (1.0 - eta) : 1.0 / (1.0 + k * (1.0 / eta - 1.0));
+      if (m.electrical_input_W) {
+        double& pe = (*m.electrical_input_W)(i, j);
+        pe = pm + k * (pe - pm);
+      }
+    }
+  return m;
+}
+
+/// Peak efficiency of a machine with its controller, over the grid points of
+/// its map that lie inside the intermittent envelopes and carry at least 2 %
+/// of the largest power among them (below that the ratio of two small
+/// numbers says little), motoring or generating, as `run` computes it.
+[[nodiscard]] inline double peak_efficiency(const map_motor& m) {
+  const motor_map_data& d = m.data();
+  const auto inside = [&](double t, double w) { return t <= m.max_torque(w) && t >= m.min_torque(w); };
+  double p_max = 0.0;
+  for (Eigen::Index i = 0; i < d.torque_Nm.size(); ++i)
+    for (Eigen::Index j = 0; j < d.speed_rad_s.size(); ++j)
+      if (inside(d.torque_Nm[i], d.speed_rad_s[j]))
+        p_max = std::max(p_max, std::abs(d.torque_Nm[i] * d.speed_rad_s[j]));
+  double best = 0.0;
+  for (Eigen::Index i = 0; i < d.torque_Nm.size(); ++i)
+    for (Eigen::Index j = 0; j < d.speed_rad_s.size(); ++j) {
+      const double t = d.torque_Nm[i], w = d.speed_rad_s[j];
+      if (!inside(t, w) || std::abs(t * w) < 0.02 * p_max) continue;
+      best = std::max(best, m.run(w, t).efficiency);
+    }
+  return best;
+}
+
 /// An engine-driven generator as a chain of constant efficiencies (the
 /// thesis's alternator 0.98 × coupling 0.98 × rectifier 0.96).
 struct fixed_efficiency_generator {

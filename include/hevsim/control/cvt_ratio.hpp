@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// Ratio control for a CVT: the thesis's rule set (§4.4) and a policy that
-/// puts the engine on its best-efficiency line for the demanded power.
+/// puts the engine on its best-efficiency line for the demanded power; the
+/// engine's best-efficiency line (torque by power) and curve (torque by
+/// speed) that hybrid managers use too.
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -109,6 +111,43 @@ class best_efficiency_line {
  private:
   table1d<linear_interp> line_;
   double idle_ = 0.0, p_max_ = 0.0;
+};
+
+/// An engine's best-efficiency torque at each speed: the brake torque, within
+/// full load, at which it burns the least fuel per unit of work there (the
+/// load a manager holds an engine that must turn at the wheels' speed),
+/// found on a grid of speeds between idle and the map's top speed and of
+/// torques up to full load at construction.
+class best_torque_curve {
+ public:
+  best_torque_curve() = default;
+
+  template <class Engine>
+  explicit best_torque_curve(const Engine& engine, int speed_steps = 40, int torque_steps = 100) {
+    const double w_lo = engine.idle_speed(), w_hi = engine.max_speed();
+    Eigen::VectorXd speed(speed_steps + 1), torque(speed_steps + 1);
+    for (int j = 0; j <= speed_steps; ++j) {
+      const double w = w_lo + (w_hi - w_lo) * j / speed_steps, t_max = engine.max_torque(w);
+      double best_t = t_max, best_eta = 0.0;
+      for (int i = 1; i <= torque_steps; ++i) {
+        const double t = t_max * i / torque_steps, eta = engine.efficiency(w, t);
+        if (eta > best_eta) {
+          best_eta = eta;
+          best_t = t;
+        }
+      }
+      speed[j] = w;
+      torque[j] = best_t;
+    }
+    curve_ = table1d<linear_interp>("best_torque_curve", axis("speed_rad_s", speed), torque);
+  }
+
+  /// Best-efficiency torque at a speed, N·m (held at the grid's ends).
+  [[nodiscard]] double torque_at(double speed_rad_s) const noexcept { return curve_(speed_rad_s).value; }
+  [[nodiscard]] const table1d<linear_interp>& table() const noexcept { return curve_; }
+
+ private:
+  table1d<linear_interp> curve_;
 };
 
 /// CVT ratio policy: the ratio that puts the engine on its best-efficiency

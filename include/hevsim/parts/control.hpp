@@ -5,8 +5,11 @@
 /// the bus loads, the previous SoC) and returns a `source_command`; it owns
 /// its state, which persists in the powertrain's state. `update` (optional)
 /// runs after the step with the new SoC.
+#include <algorithm>
 #include <concepts>
+#include <type_traits>
 
+#include <hevsim/control/cvt_ratio.hpp>
 #include <hevsim/control/load_following.hpp>
 #include <hevsim/control/thermostat.hpp>
 #include <hevsim/core/units.hpp>
@@ -77,6 +80,64 @@ struct thermostat_control {
   }
 };
 
+/// A parallel hybrid's manager that keeps its engine efficient (for a drive
+/// whose preview gives the shaft's speed and power and whose motor sits on
+/// the shaft at `motor_ratio`: coupler_drive). The engine is off at rest,
+/// while braking (the motor regenerates all it can) and below a power
+/// request; it starts above one, when the SoC falls below its low level or
+/// when the motor alone cannot carry the shaft. Running, it delivers the
+/// request (shaft demand + bus loads + a charge term proportional to the SoC
+/// below its target), but never less than its best-efficiency torque at the
+/// shaft's speed: the surplus charges the battery, which later drives
+/// electrically, instead of the engine running at light load.
+struct efficient_parallel_control {
+  static constexpr const char* name = "control";
+  struct state_type {
+    bool engine_on = false;
+    double since_switch_s = 1e9;  ///< time since the last start or stop, s
+  };
+
+  best_torque_curve best_torque{};  ///< the engine's, by crankshaft speed
+  double soc_target = 0.6;
+  double soc_low = 0.45;          ///< below it the engine runs whatever the request
+  double soc_high = 0.75;         ///< above it the engine stops
+  double charge_gain_W = 50000.0; ///< charge request per unit of SoC below target, W
+  double engine_on_W = 7000.0;    ///< start when the request exceeds this, W
+  double engine_off_W = 3500.0;   ///< stop when it falls below this, W
+  double min_switch_s = 5.0;      ///< least time between starts and stops unless forced, s
+
+  void validate() const {
+    const auto fail = [](const char* what, double v) {
+      throw data_error(hevsim::detail::concat("efficient_parallel_control: ", what, ", is ", v));
+    };
+    if (!(soc_low < soc_target && soc_target < soc_high)) fail("needs soc_low < soc_target < soc_high; soc_target", soc_target);
+    if (!(charge_gain_W >= 0.0)) fail("charge_gain_W must be >= 0", charge_gain_W);
+    if (!(engine_off_W >= 0.0 && engine_off_W <= engine_on_W)) fail("needs 0 <= engine_off_W <= engine_on_W; engine_off_W", engine_off_W);
+    if (!(min_switch_s >= 0.0)) fail("min_switch_s must be >= 0", min_switch_s);
+  }
+
+  template <class View>
+  [[nodiscard]] source_command command(state_type& s, const View& v) const noexcept {
+    const double w = v.preview.shaft_rad_s, w_m = w * v.drive.motor_ratio;
+    const double demand = v.preview.shaft_W;
+    const double request = std::max(demand, 0.0) + v.loads_W + charge_gain_W * (soc_target - v.soc);
+    const bool beyond_motor = demand > v.drive.motor.max_torque(w_m) * w_m;
+    s.since_switch_s += v.ctx.dt_s;
+    bool want = s.engine_on;
+    if (!v.ctx.key || demand < 0.0) want = false;
+    else if (v.soc < soc_low || beyond_motor) want = true;
+    else if (!s.engine_on) want = v.ctx.moving && request > engine_on_W;
+    else want = !(request < engine_off_W || v.soc > soc_high || !v.ctx.moving);
+    const bool forced = !v.ctx.key || demand < 0.0 || v.soc < soc_low || beyond_motor;
+    if (want != s.engine_on && (s.since_switch_s >= min_switch_s || forced)) {
+      s.engine_on = want;
+      s.since_switch_s = 0.0;
+    }
+    if (!s.engine_on) return {};
+    return {engine_mode::deliver, std::max(request, best_torque.torque_at(w) * w), 0.0};
+  }
+};
+
 /// The thesis's semi-load-following controller (or `parallel_engine_never_on`)
 /// as a manager for a drive whose preview gives the shaft's speed and power
 /// (coupler_drive): the thermostat decides on the previous SoC; the engine
@@ -98,5 +159,14 @@ struct load_following_control {
   }
   void update(state_type& s, double soc) const noexcept { rule.update(s, soc); }
 };
+
+/// The manager a parallel hybrid's rule runs as: a rule written as a manager
+/// part (it has a `name`, as efficient_parallel_control) runs as itself; a
+/// thesis-shaped rule (`decide`/`update`, as semi_load_following) inside
+/// load_following_control.
+template <class Rule>
+inline constexpr bool is_manager_part = requires { Rule::name; };
+template <class Rule>
+using parallel_manager = std::conditional_t<is_manager_part<Rule>, Rule, load_following_control<Rule>>;
 
 }  // namespace hevsim::parts

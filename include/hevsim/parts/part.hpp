@@ -139,18 +139,28 @@ struct part_io {
 
 /// Where a drive's window cuts a demand, what it cannot meet is left at the
 /// wheels: the chain is solved again for the wheel power whose demand at
-/// the drive is `achievable_W` (exact for a chain whose losses are
-/// proportional to the power, as a gearbox's at a given gear and speed),
-/// and the rest is not delivered (driving) or goes to the friction brakes
-/// (braking). Returns the new demand at the drive's shaft.
+/// the drive is `achievable_W`, and the rest is not delivered (driving) or
+/// goes to the friction brakes (braking). The wheel power is found by
+/// proportion, exact for a chain whose losses are proportional to the power
+/// (a gearbox's at a given gear and speed); a chain with a drag
+/// (`Driveline::affine_losses`) adds a constant at the gear and speed, and
+/// one secant step through the demand makes it exact. Returns the new
+/// demand at the drive's shaft.
 /// @pre `achievable_W` has the sign of `demand.power_W` and a smaller magnitude.
 template <class Driveline>
 shaft limit_at_wheels(Driveline& dl, const shaft& demand, double achievable_W, step_book& b) noexcept {
   const double p_w = dl.wheel_W();
-  const double wheel_limit = p_w * (achievable_W / demand.power_W);
+  double wheel_limit = p_w * (achievable_W / demand.power_W);
+  shaft in = dl.resolve(wheel_limit);
+  if constexpr (Driveline::affine_losses) {
+    if (in.power_W != demand.power_W) {
+      wheel_limit += (achievable_W - in.power_W) * (wheel_limit - p_w) / (in.power_W - demand.power_W);
+      in = dl.resolve(wheel_limit);
+    }
+  }
   if (p_w > 0.0) b.flows.sources.unserved += p_w - wheel_limit;
   else b.flows.sinks.brakes += wheel_limit - p_w;
-  return dl.resolve(wheel_limit);
+  return in;
 }
 
 }  // namespace hevsim::parts

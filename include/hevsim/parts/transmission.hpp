@@ -71,6 +71,8 @@ template <Gearbox G, class Shift>
 struct stepped_transmission {
   static constexpr const char* name = "gearbox";
   using state_type = gear_state;
+  /// A spin_mesh_gearbox's drag does not scale with the power carried.
+  static constexpr bool affine_losses = requires(const G& g) { g.spin_loss_W(1.0); };
 
   G gearbox;
   Shift shift{};

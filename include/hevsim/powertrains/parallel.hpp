@@ -15,7 +15,8 @@
 /// stepped gearbox → the coupler drive (launch clutch, engine and motor on
 /// one shaft, the engine at the manager's power within its full-load curve,
 /// the motor taking the rest within its envelope) → the bus with the
-/// accessories and the battery; the thesis's semi-load-following manager.
+/// accessories and the battery; the manager a rule names (parts::parallel_manager:
+/// the thesis's semi-load-following rule by default, or efficient_parallel_control).
 #include <boost/hana/define_struct.hpp>
 
 #include <algorithm>
@@ -278,7 +279,7 @@ template <class Engine, Battery B, Gearbox G, class Shift, class Rule = semi_loa
 using parallel_hybrid =
     parts::composed<parts::wheels, parts::chain<parts::stepped_transmission<G, Shift>>,
                     parts::coupler_drive<Engine, map_motor, ColdStart>, parts::dc_bus<B, parts::bus_accessories>,
-                    parts::load_following_control<Rule>, Accel>;
+                    parts::parallel_manager<Rule>, Accel>;
 
 /// The numbers a `parallel_hybrid` is built from: those of a `parallel`,
 /// less the rule set.
@@ -307,7 +308,7 @@ template <AccelerationScheme Accel = five_point_acceleration, class Engine, Batt
           parts::coupler_drive<Engine, map_motor, ColdStart>{std::move(engine), std::move(motor), cm.motor_ratio,
                                                              cm.min_shaft_speed_rad_s, p.cold_start},
           parts::dc_bus(std::move(battery), parts::bus_accessories{p.accessory_W}),
-          parts::load_following_control<Rule>{p.controller}};
+          parts::parallel_manager<Rule>{p.controller}};
 }
 
 }  // namespace hevsim

@@ -15,7 +15,11 @@
 ///   displacement follows). With a displacement, torque is scaled to it and
 ///   the speed axis stretched so that the power still fits;
 /// - motor: the UQM PowerPhase 100 map, speed scaled to `max_speed_rpm`
-///   (when given) and torque so that the peak power is the rated power;
+///   (when given) and torque so that the peak power is the rated power; a
+///   reference machine map (no `motor.map`) has its losses scaled to a
+///   current machine's peak efficiency (`machine_peak_efficiency`), and the
+///   reference Atkinson engine its fuel to a current hybrid engine's
+///   (`atkinson_peak_efficiency`);
 /// - battery: Saft lithium-ion modules (ADVISOR Rint data), as many in
 ///   series as the nominal voltage needs (default 200 V hybrids, 350 V EVs),
 ///   module capacity scaled so the pack holds the rated energy, resistance
@@ -27,9 +31,10 @@
 ///   slower engine vehicles, and EVs, get the ratio at which top gear
 ///   reaches the engine's speed of peak power (the motor's top speed) at
 ///   the top speed the rated power holds on the level;
-/// - parallel-hybrid control: the thesis's semi-load-following rule scaled
-///   to the engine (thermostat at 60 %/80 % of the SoC window, charge gain
-///   per unit SoC = rated power, torque caps 27 % and 67 % of peak torque);
+/// - parallel-hybrid control: `parts::efficient_parallel_control` (engine
+///   off at rest, braking and at low request, never below its
+///   best-efficiency torque when running), its levels placed in the SoC
+///   window and its powers scaled to the engine as the power split's;
 /// - power split: see `detail::power_split_for` (Toyota-type planetary,
 ///   Prius MG1/MG2 maps scaled, engine on its best-efficiency line).
 #include <algorithm>
@@ -69,8 +74,8 @@ template <std::size_t Gears>
 using conventional_car = geared_conventional_vehicle<map_engine<linear_interp>, spin_mesh_gearbox<Gears>,
                                                      hysteresis_shift, thermal_warm_up>;
 template <std::size_t Gears>
-using parallel_car = parallel_hybrid<map_engine<linear_interp>, rint_battery, stepped_gearbox<Gears>, hysteresis_shift,
-                                     semi_load_following, thermal_warm_up>;
+using parallel_car = parallel_hybrid<map_engine<linear_interp>, rint_battery, spin_mesh_gearbox<Gears>, hysteresis_shift,
+                                     parts::efficient_parallel_control, thermal_warm_up>;
 using electric_car = electric_vehicle<rint_battery, stepped_gearbox<1>, least_power_gear>;
 using power_split_car = power_split_hybrid<map_engine<linear_interp>, map_motor, rint_battery, thermal_warm_up>;
 /// A current CVT car: a drag_cvt on the engine's best-efficiency line behind a
@@ -175,6 +180,22 @@ inline constexpr bool converter_stalled_at_rest = false;
 /// Lowest speed at which a built CVT closes its converter's lock-up, km/h
 /// (assumed: CVT calibrations lock up from low speed, about 15 to 25 km/h).
 inline constexpr double cvt_lockup_min_kmh = 20.0;
+/// Peak efficiency of a built hybrid's or EV's electric machines with their
+/// inverters, where the machine comes from a reference map (the 1997 Prius
+/// machines of data/ peak at 0.86 and 0.91, the UQM machines at 0.94):
+/// current traction machines peak at 0.94 to 0.97 with their inverters
+/// (ORNL's benchmarks of the 2010 and 2017 Prius drives: motor about 0.96,
+/// inverter about 0.98 to 0.99). Each reference map keeps its shape and has
+/// its losses scaled so that its peak is this (`scale_losses`). Taken a
+/// priori, not fitted.
+inline constexpr double machine_peak_efficiency = 0.95;
+/// Peak brake efficiency of a built hybrid's Atkinson-cycle engine, where
+/// it comes from the reference map (SKYACTIV-G, 0.37): the published peaks
+/// of current dedicated hybrid engines are 0.40 to 0.41 (Toyota 2ZR-FXE of
+/// the 2016 Prius 0.40, A25A-FXS 0.41; Honda's 2.0 L of the Accord hybrid
+/// 0.406). The reference map's fuel rate is scaled uniformly to reach it.
+/// Taken a priori, not fitted.
+inline constexpr double atkinson_peak_efficiency = 0.40;
 /// Cooling time constant of a stopped engine, s: a warm engine keeps most
 /// of its heat over the FTP's 10-minute soak (physically 0.5 to 2 h).
 inline constexpr double engine_cool_time_s = 3600.0;
@@ -287,6 +308,15 @@ template <std::size_t N>
   return g;
 }
 
+/// A built box's losses: the spec's gear efficiency in every gear and no
+/// drag where it gives one, else CO2MPAS's constants for the engine's peak
+/// torque, with or without a converter.
+[[nodiscard]] inline gearbox_loss_constants gearbox_losses_for(const vehicle_spec& s, double max_torque_Nm,
+                                                              bool converter) noexcept {
+  return s.gearbox.efficiency ? gearbox_loss_constants{0.0, 0.0, *s.gearbox.efficiency}
+                              : co2mpas_gearbox_losses(max_torque_Nm, converter);
+}
+
 /// The warm-up of a built engine (the constants above, by its displacement).
 [[nodiscard]] inline thermal_warm_up warm_up_for(const engine_map_data& e, std::vector<std::string>& notes) {
   thermal_warm_up w;
@@ -362,7 +392,33 @@ inline engine_map_data engine_for(const vehicle_spec& s, const std::string& data
   } else {
     notes.push_back(concat("engine: idle speed ", fmt(units::to_rpm(*d.idle_speed_rad_s)), " rpm from the map"));
   }
+  if (!e.map && e.kind == engine_kind::atkinson) {
+    // The reference map stands in for a current hybrid engine's shape; its level is that engine's.
+    const double peak = peak_brake_efficiency(map_engine<linear_interp>(d, {*d.idle_speed_rad_s}));
+    d.fuel_rate_g_per_s *= peak / atkinson_peak_efficiency;
+    notes.push_back(concat("engine: fuel rate x", fmt(peak / atkinson_peak_efficiency), " for a peak brake efficiency of ",
+                           fmt(atkinson_peak_efficiency), " (the map's ", fmt(peak), "), a current hybrid engine's"));
+  }
   return d;
+}
+
+/// A reference machine map with its losses scaled so that it peaks at
+/// machine_peak_efficiency (unchanged if it already does better). The
+/// factor is found by bisection: a motoring and a generating point respond
+/// differently to it (η' = 1/(1 + k(1/η − 1)) against 1 − k(1 − η)), so the
+/// peak may move between them.
+inline motor_map_data current_machine(motor_map_data m, std::vector<std::string>& notes) {
+  const double peak = peak_efficiency(map_motor(m));
+  if (!(peak < machine_peak_efficiency)) return m;
+  double lo = 0.0, hi = 1.0;  // peak(k) falls as k rises: above the target at lo, below at hi
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (peak_efficiency(map_motor(scale_losses(m, mid))) > machine_peak_efficiency ? lo : hi) = mid;
+  }
+  const double k = 0.5 * (lo + hi);
+  notes.push_back(concat("machine ", m.id, ": losses x", fmt(k), " for a peak efficiency of ",
+                         fmt(machine_peak_efficiency), " with its inverter (the map's ", fmt(peak), "), a current machine's"));
+  return scale_losses(std::move(m), k);
 }
 
 /// Motor map for the spec: reference map scaled to the rated power (and speed).
@@ -378,7 +434,8 @@ inline motor_map_data motor_for(const vehicle_spec& s, const std::string& data_d
       concat("motor: ", m.map ? "" : "reference ", "map ", rel, " scaled to ", fmt(m.rated_power_kW),
              " kW peak (torque x", fmt(k_t), ", speed x", fmt(k_w),
              m.max_speed_rpm ? ")" : concat(", top speed ", fmt(units::to_rpm(top)), " rpm as the map's)")));
-  return scale_motor(src, k_t, k_w);
+  motor_map_data scaled = scale_motor(src, k_t, k_w);
+  return m.map ? scaled : current_machine(std::move(scaled), notes);
 }
 
 /// Rint pack for the spec.
@@ -501,6 +558,24 @@ inline driveline driveline_for(const vehicle_spec& s, gearbox_kind default_kind,
   return d;
 }
 
+/// A hybrid manager's levels and powers for a SoC window [lo, hi] and an
+/// engine of rated power p_W. The Prius's defaults (43 kW, window 0.4-0.8)
+/// keep their place in the window (target at its middle, low and high levels
+/// 1/8 in from its ends) and their share of the rated power (start above
+/// about 1/6, stop below 1/12: below such loads an engine runs far from its
+/// efficient region, so the car drives electrically instead; charge gain
+/// the rated power per unit SoC).
+template <class Manager>
+void place_in_window(Manager& m, double lo, double hi, double p_W) noexcept {
+  const double w = hi - lo;
+  m.soc_target = lo + 0.5 * w;
+  m.soc_low = lo + 0.125 * w;
+  m.soc_high = lo + 0.875 * w;
+  m.engine_on_W = p_W / 6.0;
+  m.engine_off_W = p_W / 12.0;
+  m.charge_gain_W = p_W;
+}
+
 /// A power-split hybrid after the Toyota Hybrid System: planetary with 30
 /// sun and 78 ring teeth (the tooth counts of Toyota's and Ford's
 /// power-split transaxles), engine on the carrier, MG1 on the sun, MG2 and
@@ -519,7 +594,7 @@ inline power_split_car power_split_for(const vehicle_spec& s, const std::string&
   const double k_mg1 = e.max_torque_Nm.maxCoeff() / toyota.max_torque_Nm.maxCoeff();
   motor_map_data mg1_data = scale_torque(io::load_motor_map(data_dir + "/" + ref.split_mg1), k_mg1);
   mg1_data.electrical_input_W.reset();  // the file's electrical power is lossless: use its efficiency table
-  const map_motor mg1(mg1_data);
+  const map_motor mg1(current_machine(std::move(mg1_data), notes));
   const rint_battery pack = battery_for(s, data_dir, ref, notes, 200.0, 0.4, 0.8, s.motor->rated_power_kW * units::kW);
 
   power_split_common cm;
@@ -539,19 +614,9 @@ inline power_split_car power_split_for(const vehicle_spec& s, const std::string&
   soc_a = cm.initial_soc;
   soc_b = lo + 0.75 * w;
 
-  // best_line_split's defaults are for the Prius (43 kW, SoC window 0.4-0.8):
-  // the SoC levels keep their place in the window, the power thresholds
-  // (7 and 3.5 kW there) and the charge gain their share of the engine's
-  // rated power, about 1/6 and 1/12: below such loads an engine runs far
-  // from its efficient region, so the car drives electrically instead.
   best_line_split ctl;
   ctl.line = best_efficiency_line(engine);
-  ctl.soc_target = lo + 0.5 * w;
-  ctl.soc_low = lo + 0.125 * w;
-  ctl.soc_high = lo + 0.875 * w;
-  ctl.engine_on_W = p_e / 6.0;
-  ctl.engine_off_W = p_e / 12.0;
-  ctl.charge_gain_W = p_e;
+  place_in_window(ctl, lo, hi, p_e);
   notes.push_back(concat("power split: planetary 30/78, MG1 = Prius MG1 map, torque x", fmt(k_mg1),
                          " (as the engine's); engine on the best-efficiency line, on above ",
                          fmt(ctl.engine_on_W / 1000.0), " kW and off below ", fmt(ctl.engine_off_W / 1000.0),
@@ -634,9 +699,7 @@ inline double accessory_W_for(const vehicle_spec& s, std::vector<std::string>& n
       const parts::lockup_schedule lockup{};
       const thermal_warm_up warm = detail::warm_up_for(e, notes);
       // CO2MPAS's constants for boxes without a converter are the ones it applies to CVTs.
-      const gearbox_loss_constants gl = s.gearbox.efficiency
-                                            ? gearbox_loss_constants{0.0, 0.0, *s.gearbox.efficiency}
-                                            : co2mpas_gearbox_losses(t_max, automatic && !cvt);
+      const gearbox_loss_constants gl = detail::gearbox_losses_for(s, t_max, automatic && !cvt);
       const map_engine<linear_interp> engine(e, {*e.idle_speed_rad_s});
       if (cvt) {
         pt = detail::cvt_car_for(s, engine, dl, gl, *converter, warm, acc_W, body);
@@ -691,34 +754,31 @@ inline double accessory_W_for(const vehicle_spec& s, std::vector<std::string>& n
       cm.motor_ratio = motor.max_speed() / engine_top;
       cm.regen_limit_W = std::min(s.motor->rated_power_kW, s.battery->max_power_kW.value_or(1e9)) * units::kW;
       const double lo = s.battery->soc_min.value_or(0.4), hi = s.battery->soc_max.value_or(0.8), w = hi - lo;
-      semi_load_following ctl;
-      ctl.thermo.on_soc = lo + 0.6 * w;
-      ctl.thermo.off_soc = lo + 0.8 * w;
-      ctl.charge_target_soc = ctl.thermo.off_soc;
-      ctl.charge_gain_W = p;
-      ctl.charge_offset_W = 0.0625 * p;
-      const double t_max = e.max_torque_Nm.maxCoeff();
-      ctl.low_speed_cap_Nm = 0.27 * t_max;
-      ctl.cap_Nm = 0.67 * t_max;
-      cm.initial_soc = lo + 0.7 * w;
+      const map_engine<linear_interp> engine(e, {*e.idle_speed_rad_s});
+      // The box's drag and mesh losses as a conventional car's without a converter (the coupler's clutch launches).
+      const gearbox_loss_constants gl = detail::gearbox_losses_for(s, e.max_torque_Nm.maxCoeff(), false);
+      parts::efficient_parallel_control ctl;
+      detail::place_in_window(ctl, lo, hi, p);
+      ctl.best_torque = best_torque_curve(engine);
+      cm.initial_soc = ctl.soc_target;
       soc_a = cm.initial_soc;
-      soc_b = lo + 0.85 * w;
-      notes.push_back(
-          concat("control: semi-load-following, engine on below SoC ", detail::fmt(ctl.thermo.on_soc), ", off above ",
-                 detail::fmt(ctl.thermo.off_soc), "; charge gain ", detail::fmt(p / units::kW),
-                 " kW per unit SoC; torque caps ", detail::fmt(ctl.low_speed_cap_Nm), "/", detail::fmt(ctl.cap_Nm),
-                 " N*m; motor on the engine shaft at ratio ", detail::fmt(cm.motor_ratio),
-                 "; fuel economy SoC-corrected from starts at ", detail::fmt(soc_a), " and ", detail::fmt(soc_b)));
+      soc_b = lo + 0.75 * w;
+      notes.push_back(concat("control: engine efficient (off at rest, braking and below ", detail::fmt(ctl.engine_off_W / units::kW),
+                             " kW of request, on above ", detail::fmt(ctl.engine_on_W / units::kW),
+                             " kW, never below its best-efficiency torque), SoC target ", detail::fmt(ctl.soc_target),
+                             " (low ", detail::fmt(ctl.soc_low), ", high ", detail::fmt(ctl.soc_high), "), charge gain ",
+                             detail::fmt(p / units::kW), " kW per unit SoC; motor on the engine shaft at ratio ",
+                             detail::fmt(cm.motor_ratio), "; fuel economy SoC-corrected from starts at ",
+                             detail::fmt(soc_a), " and ", detail::fmt(soc_b)));
       pt = detail::by_gear_count(
           dl.ratios.size(),
           [&](auto n) -> built_powertrain {
             constexpr std::size_t N = decltype(n)::value;
-            parallel_hybrid_params<hysteresis_shift, semi_load_following, thermal_warm_up> pp{s.id, body, acc_W,
-                                                                                              cm, {}, ctl, warm};
+            parallel_hybrid_params<hysteresis_shift, parts::efficient_parallel_control, thermal_warm_up> pp{
+                s.id, body, acc_W, cm, {}, ctl, warm};
             pp.shift.overspeed_rpm = units::to_rpm(engine_top);
             return make_parallel_hybrid(
-                pp, map_engine<linear_interp>(e, {*e.idle_speed_rad_s}), motor, pack,
-                detail::make_gearbox<N>(dl.ratios, dl.gear_efficiency, dl.final_drive, dl.final_drive_efficiency));
+                pp, engine, motor, pack, detail::make_loss_gearbox<N>(dl.ratios, gl, dl.final_drive, dl.final_drive_efficiency));
           },
           s, supported_gear_counts{});
     } else if (s.arch == architecture::power_split) {

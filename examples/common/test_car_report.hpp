@@ -257,8 +257,10 @@ inline std::vector<test_car_prediction> test_car_section(std::ostream& os) {
         "- engine: rated power and displacement; spark ignition scaled from EPA ALPHA's GM 2.5 L Ecotec LCV, or "
         "from its Ford 2.7 L EcoBoost above "
      << fmt(hevsim::vehicle::boosted_kW_per_L, 0)
-     << " kW/L (boosted); diesel from ADVISOR's 1.9 L TDI (no modern diesel map in data/); torque at constant "
-        "BMEP, speed scaled to reach the rated power; closed-throttle torque from the map's low-load Willans line;\n"
+     << " kW/L (boosted), torque at constant BMEP to the displacement and speed scaled to reach the rated power; "
+        "diesel from ADVISOR's 1.9 L TDI (no modern diesel map in data/), its BMEP raised to the rated power at the "
+        "map's own speeds, friction as the displacement's; closed-throttle torque from the map's low-load Willans "
+        "line;\n"
         "- gearbox: the generic n-speed set, a geometric progression with the spread of a production box of that "
         "gear count (a CVT: a ratio spread of "
      << fmt(hevsim::vehicle::modern_cvt_spread, 0)

@@ -316,3 +316,21 @@ TEST_CASE("map_engine: peak_brake_efficiency is the best grid point at or below 
   d.max_torque_Nm = vec({50.0, 20.0});
   CHECK(hevsim::peak_brake_efficiency(map_engine<linear_interp>(d, {90.0})) == doctest::Approx(0.30));
 }
+
+TEST_CASE("map_engine: scale_bmep scales the indicated torque and the fuel, the friction stays") {
+  // Hand map at 100 rad/s: T_f = 10 N·m (closed-throttle −10); fuel 0.10 g/s at
+  // 10 N·m and 0.25 at 30, 0.0075 g/s per N·m between (and extended below).
+  const engine_map_data d = hevsim::scale_bmep(hand_engine(), 2.0);
+  CHECK(d.torque_Nm[0] == doctest::Approx(20.0));
+  CHECK(d.torque_Nm[1] == doctest::Approx(60.0));
+  // 20 N·m is (20 + 10)/2 − 10 = 5 N·m of the source: 2 × (0.10 − 5 × 0.0075) = 0.125 g/s.
+  CHECK(d.fuel_rate_g_per_s(0, 0) == doctest::Approx(0.125));
+  // 60 N·m is (60 + 10)/2 − 10 = 25 N·m: 2 × (0.10 + 15 × 0.0075) = 0.425 g/s.
+  CHECK(d.fuel_rate_g_per_s(1, 0) == doctest::Approx(0.425));
+  // Full load 2 (T_max + T_f) − T_f: 2 × 60 − 10 = 110 at 100 rad/s, 2 × 80 − 20 = 140 at 200 rad/s.
+  CHECK(d.max_torque_Nm[0] == doctest::Approx(110.0));
+  CHECK(d.max_torque_Nm[1] == doctest::Approx(140.0));
+  CHECK(d.closed_throttle_torque_Nm[0] == -10.0);
+  CHECK(d.speed_rad_s[1] == 200.0);
+  CHECK_THROWS_AS((void)hevsim::scale_bmep(hand_engine(), 0.0), data_error);
+}

@@ -137,15 +137,17 @@ TEST_CASE("builder: a power split gets a 30/78 planetary and control scaled to t
 
 TEST_CASE("builder: a displacement scales torque at constant BMEP and stretches speed to the rated power") {
   const auto s = spec_of(with_base(R"("id": "d", "architecture": "conventional",
-      "engine": {"type": "diesel", "rated_power_kW": 110, "displacement_L": 2.0},
+      "engine": {"type": "spark_ignition", "rated_power_kW": 110, "displacement_L": 2.0},
       "gearbox": {"type": "manual", "ratios": [3.6, 2.1, 1.4, 1.0, 0.8], "efficiency": 0.97},
       "final_drive": {"ratio": 3.4, "efficiency": 0.98}, "accessory_kW": 0.3)")
                              .c_str());
   const built_vehicle b = build_vehicle(s, data_dir);
   REQUIRE(std::holds_alternative<conventional_car<5>>(b.powertrain));
   const auto& car = std::get<conventional_car<5>>(b.powertrain);
-  const auto [p_ref, w_peak] = reference_peak("advisor_fc_ci67_vw_1p9_tdi.json");
-  const double k_t = 2.0 / 1.9, k_w = 110000.0 / (p_ref * k_t);  // the TDI map is 1.9 L
+  // 55 kW/L: naturally aspirated, the GM 2.5 L map.
+  const auto [p_ref, w_peak] = reference_peak("epa_alpha_gm_2p5_ecotec_lcv.json");
+  const double d_ref = io::load_engine_map(data_dir + "/maps/epa_alpha_gm_2p5_ecotec_lcv.json").displacement_L;
+  const double k_t = 2.0 / d_ref, k_w = 110000.0 / (p_ref * k_t);
   CHECK(car.drive().engine.max_torque(w_peak * k_w) * w_peak * k_w == doctest::Approx(110000.0));
   CHECK(car.shaft_part<0>().gearbox.final_drive_ratio == 3.4);
   CHECK(car.shaft_part<0>().gearbox.final_drive_efficiency == 0.98);
@@ -206,6 +208,24 @@ TEST_CASE("builder: a parallel hybrid with the EPA A/B/C road load keeps the coe
   CHECK(ctl.engine_off_W == doctest::Approx(70000.0 / 12.0));
   CHECK(b.soc_start_a == doctest::Approx(0.6));
   CHECK(b.soc_start_b == doctest::Approx(0.7));
+}
+
+TEST_CASE("builder: a diesel reaches its rated power by BMEP at the reference map's speeds") {
+  const auto s = spec_of(with_base(R"("id": "d", "architecture": "conventional",
+      "engine": {"type": "diesel", "rated_power_kW": 194, "displacement_L": 3.0})")
+                             .c_str());
+  const built_vehicle b = build_vehicle(s, data_dir);
+  const auto& car = std::get<conventional_car<6>>(b.powertrain);
+  const auto& engine = car.drive().engine;
+  const auto tdi = io::load_engine_map(data_dir + "/maps/advisor_fc_ci67_vw_1p9_tdi.json");
+  // The speeds are the TDI's; the full-load peak, sampled at the curve's nodes, is the rated 194 kW.
+  CHECK(engine.max_speed() == doctest::Approx(tdi.speed_rad_s[tdi.speed_rad_s.size() - 1]));
+  double peak = 0.0;
+  for (Eigen::Index c = 0; c < tdi.curve_speed_rad_s.size(); ++c)
+    peak = std::max(peak, engine.max_torque(tdi.curve_speed_rad_s[c]) * tdi.curve_speed_rad_s[c]);
+  CHECK(peak == doctest::Approx(194000.0).epsilon(1e-6));
+  CHECK(engine.data().displacement_L == doctest::Approx(3.0));
+  CHECK(mentions(b, "then BMEP x"));
 }
 
 TEST_CASE("builder: reference machines and the Atkinson engine get current peak efficiencies") {

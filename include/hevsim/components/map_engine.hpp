@@ -145,6 +145,35 @@ class map_engine {
   Eigen::MatrixXd eff_;
 };
 
+/// The same engine with its brake mean effective pressure raised (k > 1) or
+/// lowered (k < 1) at the same displacement and speeds: a more or less
+/// highly rated engine of the same size. The indicated torque T + T_f(ω)
+/// and the fuel rate scale by k, the friction torque T_f(ω) (the map's
+/// closed-throttle torque, negated) stays the displacement's: the result
+/// burns k × the source's fuel at (ω, (T + T_f)/k − T_f). Torque axis ×
+/// k; full load k·(T_max + T_f) − T_f; closed-throttle torque unchanged.
+/// @throws data_error naming the map if k is not positive and finite.
+template <class Lookup>
+[[nodiscard]] engine_map_data scale_bmep(const map_engine<Lookup>& src, double k) {
+  const engine_map_data& d = src.data();
+  if (!(k > 0.0) || !std::isfinite(k))
+    throw data_error(detail::concat("scale_bmep(", d.id, "): factor must be positive, is ", k));
+  engine_map_data out = d;
+  out.torque_Nm = d.torque_Nm * k;
+  for (Eigen::Index j = 0; j < d.speed_rad_s.size(); ++j) {
+    const double w = d.speed_rad_s[j], t_f = -src.closed_throttle_torque(w);
+    for (Eigen::Index i = 0; i < d.torque_Nm.size(); ++i) {
+      const double t_src = (out.torque_Nm[i] + t_f) / k - t_f;
+      out.fuel_rate_g_per_s(i, j) = k * src.fuel(w, t_src).fuel_W / d.lhv_J_per_g;
+    }
+  }
+  for (Eigen::Index c = 0; c < d.curve_speed_rad_s.size(); ++c) {
+    const double t_f = -d.closed_throttle_torque_Nm[c];
+    out.max_torque_Nm[c] = k * (d.max_torque_Nm[c] + t_f) - t_f;
+  }
+  return out;
+}
+
 /// Peak brake efficiency of an engine over the grid points of its map at or
 /// below full load.
 template <class Lookup>

@@ -13,7 +13,8 @@
 ///   SKYACTIV-G; diesel: VW 1.9 L TDI), torque (and fuel rate) scaled so
 ///   that the full-load power equals the rated power (constant BMEP, so the
 ///   displacement follows). With a displacement, torque is scaled to it and
-///   the speed axis stretched so that the power still fits;
+///   the speed axis stretched so that the power still fits (a diesel's BMEP
+///   is raised at the reference speeds instead, `scale_bmep`);
 /// - motor: the UQM PowerPhase 100 map, speed scaled to `max_speed_rpm`
 ///   (when given) and torque so that the peak power is the rated power; a
 ///   reference machine map (no `motor.map`) has its losses scaled to a
@@ -317,6 +318,26 @@ template <std::size_t N>
                               : co2mpas_gearbox_losses(max_torque_Nm, converter);
 }
 
+/// The BMEP factor k at which `scale_bmep` gives an engine map the full-load
+/// peak power `p_W`: the peak over the curve's nodes of (k·(T_max + T_f) −
+/// T_f)·ω rises with k, so bisection on [0.1, 10] finds it.
+[[nodiscard]] inline double bmep_factor_for(const engine_map_data& d, double p_W) noexcept {
+  const auto peak_at = [&](double k) {
+    double best = 0.0;
+    for (Eigen::Index c = 0; c < d.curve_speed_rad_s.size(); ++c) {
+      const double t_f = -d.closed_throttle_torque_Nm[c];
+      best = std::max(best, (k * (d.max_torque_Nm[c] + t_f) - t_f) * d.curve_speed_rad_s[c]);
+    }
+    return best;
+  };
+  double lo = 0.1, hi = 10.0;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (peak_at(mid) < p_W ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 /// The warm-up of a built engine (the constants above, by its displacement).
 [[nodiscard]] inline thermal_warm_up warm_up_for(const engine_map_data& e, std::vector<std::string>& notes) {
   thermal_warm_up w;
@@ -367,23 +388,40 @@ inline engine_map_data engine_for(const vehicle_spec& s, const std::string& data
     src = willans_closed_throttle(std::move(src));
     notes.push_back("engine: closed-throttle torque from the map's Willans line (zero fuel), the map has no motoring data");
   }
-  const double p_ref = peak_power(src).first;
-  double k_t = e.rated_power_kW * units::kW / p_ref, k_w = 1.0;
-  if (e.displacement_L) {
-    k_t = *e.displacement_L / src.displacement_L;
-    k_w = e.rated_power_kW * units::kW / (p_ref * k_t);
+  const double p_ref = peak_power(src).first, p_rated = e.rated_power_kW * units::kW;
+  engine_map_data d;
+  if (e.displacement_L && e.kind == engine_kind::diesel) {
+    // A diesel's rated speed is bounded by its combustion (current light-duty
+    // diesels peak at 3500 to 4200 rpm, as the reference 1990s TDI does): a
+    // higher rating is a higher BMEP at the same speeds, with the friction of
+    // its displacement.
+    const engine_map_data by_d = scale_displacement(src, *e.displacement_L);
+    const double k = bmep_factor_for(by_d, p_rated);
+    if (!(k >= 0.5 && k <= 3.0))
+      throw data_error(concat(s.file, ": fields 'engine.rated_power_kW' (", e.rated_power_kW,
+                              ") and 'engine.displacement_L' (", *e.displacement_L,
+                              ") would need the reference map's BMEP × ", k, " (outside 0.5 to 3)"));
+    // The idle speed is not used by the scaling; map_engine only needs one.
+    d = scale_bmep(map_engine<linear_interp>(by_d, {by_d.idle_speed_rad_s.value_or(800.0 * units::rpm)}), k);
+    notes.push_back(concat("engine: torque scaled x", fmt(by_d.displacement_L / src.displacement_L), " to ",
+                           fmt(*e.displacement_L), " L (constant BMEP), then BMEP x", fmt(k),
+                           " at the reference speeds to reach ", fmt(e.rated_power_kW), " kW (friction as the displacement's)"));
+  } else if (e.displacement_L) {
+    const double k_t = *e.displacement_L / src.displacement_L, k_w = p_rated / (p_ref * k_t);
     if (!(k_w >= 0.5 && k_w <= 2.0))
       throw data_error(concat(s.file, ": fields 'engine.rated_power_kW' (", e.rated_power_kW,
                               ") and 'engine.displacement_L' (", *e.displacement_L,
                               ") would need the reference map's speed × ", k_w, " (outside 0.5 to 2)"));
     notes.push_back(concat("engine: torque scaled x", fmt(k_t), " to ", fmt(*e.displacement_L),
                            " L (constant BMEP), speed x", fmt(k_w), " to reach ", fmt(e.rated_power_kW), " kW"));
+    d = scale_engine(src, k_t, k_w);
   } else {
+    const double k_t = p_rated / p_ref;
     notes.push_back(concat("engine: torque and fuel rate scaled x", fmt(k_t), " from ", fmt(p_ref / units::kW),
                            " kW to ", fmt(e.rated_power_kW), " kW at the reference speeds (displacement taken as ",
                            fmt(src.displacement_L * k_t), " L)"));
+    d = scale_engine(src, k_t, 1.0);
   }
-  engine_map_data d = scale_engine(src, k_t, k_w);
   if (e.idle_rpm) {
     d.idle_speed_rad_s = *e.idle_rpm * units::rpm;
   } else if (!d.idle_speed_rad_s) {

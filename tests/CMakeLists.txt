@@ -17,6 +17,23 @@ hevsim_add_program(hevsim_tests)
 target_compile_definitions(hevsim_tests PRIVATE
   HEVSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# doctest_discover_tests writes each name inside a CMake bracket argument and a
+# semicolon list: a name whose [ and ] do not pair (e.g. "(0, 1]") breaks the
+# generated add_test call for that name and every name after it. Say which one
+# at configure time instead.
+foreach(source IN LISTS hevsim_test_sources)
+  file(STRINGS "${source}" cases REGEX "TEST_CASE\\(\"")
+  foreach(line IN LISTS cases)
+    string(REGEX REPLACE "[^[]" "" opening "${line}")
+    string(REGEX REPLACE "[^]]" "" closing "${line}")
+    string(LENGTH "${opening}" n_open)
+    string(LENGTH "${closing}" n_close)
+    if(NOT n_open EQUAL n_close)
+      message(FATAL_ERROR "${source}: a test name with unpaired [ or ] breaks CTest discovery: ${line}")
+    endif()
+  endforeach()
+endforeach()
+
 # Every doctest TEST_CASE becomes its own CTest test (discovered after each build).
 doctest_discover_tests(hevsim_tests
   WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"

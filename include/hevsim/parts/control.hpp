@@ -80,6 +80,25 @@ struct thermostat_control {
   }
 };
 
+/// The state of a manager that starts and stops an engine at least
+/// `min_switch_s` apart unless forced (the key, a low SoC, a demand the
+/// machines cannot meet alone).
+struct engine_switch {
+  bool engine_on = false;
+  double since_switch_s = 1e9;  ///< time since the last start or stop, s
+
+  /// One step of dt_s: switches to `want` once the least time has passed,
+  /// or at once when `forced`. Returns whether the engine runs.
+  bool step(bool want, bool forced, double dt_s, double min_switch_s) noexcept {
+    since_switch_s += dt_s;
+    if (want != engine_on && (since_switch_s >= min_switch_s || forced)) {
+      engine_on = want;
+      since_switch_s = 0.0;
+    }
+    return engine_on;
+  }
+};
+
 /// A parallel hybrid's manager that keeps its engine efficient (for a drive
 /// whose preview gives the shaft's speed and power and whose motor sits on
 /// the shaft at `motor_ratio`: coupler_drive). The engine is off at rest,
@@ -92,10 +111,7 @@ struct thermostat_control {
 /// electrically, instead of the engine running at light load.
 struct efficient_parallel_control {
   static constexpr const char* name = "control";
-  struct state_type {
-    bool engine_on = false;
-    double since_switch_s = 1e9;  ///< time since the last start or stop, s
-  };
+  using state_type = engine_switch;
 
   best_torque_curve best_torque{};  ///< the engine's, by crankshaft speed
   double soc_target = 0.6;
@@ -122,18 +138,13 @@ struct efficient_parallel_control {
     const double demand = v.preview.shaft_W;
     const double request = std::max(demand, 0.0) + v.loads_W + charge_gain_W * (soc_target - v.soc);
     const bool beyond_motor = demand > v.drive.motor.max_torque(w_m) * w_m;
-    s.since_switch_s += v.ctx.dt_s;
     bool want = s.engine_on;
     if (!v.ctx.key || demand < 0.0) want = false;
     else if (v.soc < soc_low || beyond_motor) want = true;
     else if (!s.engine_on) want = v.ctx.moving && request > engine_on_W;
     else want = !(request < engine_off_W || v.soc > soc_high || !v.ctx.moving);
     const bool forced = !v.ctx.key || demand < 0.0 || v.soc < soc_low || beyond_motor;
-    if (want != s.engine_on && (s.since_switch_s >= min_switch_s || forced)) {
-      s.engine_on = want;
-      s.since_switch_s = 0.0;
-    }
-    if (!s.engine_on) return {};
+    if (!s.step(want, forced, v.ctx.dt_s, min_switch_s)) return {};
     return {engine_mode::deliver, std::max(request, best_torque.torque_at(w) * w), 0.0};
   }
 };

@@ -116,10 +116,7 @@ struct p2_drive {
 struct p2_control {
   static constexpr const char* name = "control";
 
-  struct state_type {
-    bool engine_on = false;
-    double since_switch_s = 1e9;
-  };
+  using state_type = engine_switch;
 
   double soc_target = 0.6;       ///< (0, 1)
   double soc_low = 0.45;         ///< the engine runs below this
@@ -142,18 +139,13 @@ struct p2_control {
   template <class View>
   [[nodiscard]] source_command command(state_type& s, const View& v) const noexcept {
     const double demand = v.preview.in.power_W;
-    s.since_switch_s += v.ctx.dt_s;
     bool want = s.engine_on;
     if (!v.ctx.key) want = false;
     else if (v.soc < soc_low) want = true;
     else if (!s.engine_on) want = demand > ev_max_W;
     else want = !(demand < engine_off_W && v.soc > soc_target);
     const bool forced = !v.ctx.key || v.soc < soc_low;
-    if (want != s.engine_on && (s.since_switch_s >= min_switch_s || forced)) {
-      s.engine_on = want;
-      s.since_switch_s = 0.0;
-    }
-    if (!s.engine_on) return {};
+    if (!s.step(want, forced, v.ctx.dt_s, min_switch_s)) return {};
     const double charge = charge_gain_W * (soc_target - v.soc);
     return {engine_mode::deliver, std::max(std::max(demand, 0.0) + v.loads_W + charge, 0.0), 0.0};
   }

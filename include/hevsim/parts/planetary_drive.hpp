@@ -178,10 +178,7 @@ template <class Rule>
 struct best_line_control {
   static constexpr const char* name = "control";
 
-  struct state_type {
-    bool engine_on = false;
-    double since_switch_s = 1e9;  ///< time since the last start or stop, s
-  };
+  using state_type = engine_switch;
 
   Rule rule{};
 
@@ -193,7 +190,6 @@ struct best_line_control {
     const double w_r = v.preview.ring_rad_s;
     const double charge = ctl.charge_gain_W * (ctl.soc_target - v.soc);
     const double request = std::max(v.preview.ring_W, 0.0) + v.loads_W + charge;
-    s.since_switch_s += v.ctx.dt_s;
     const bool overspeed = std::abs(pg.sun_speed(0.0, w_r)) > mg1_max;  // a stopped engine would over-speed MG1
     bool want = s.engine_on;
     if (!v.ctx.key) want = false;
@@ -201,11 +197,7 @@ struct best_line_control {
     else if (!s.engine_on) want = request > ctl.engine_on_W && v.ctx.road.speed_mps >= ctl.launch_speed_mps;
     else want = !(request < ctl.engine_off_W || v.soc > ctl.soc_high || !v.ctx.moving);
     const bool forced = !v.ctx.key || v.soc < ctl.soc_low || overspeed;
-    if (want != s.engine_on && (s.since_switch_s >= ctl.min_switch_s || forced)) {
-      s.engine_on = want;
-      s.since_switch_s = 0.0;
-    }
-    if (!s.engine_on) return {};
+    if (!s.step(want, forced, v.ctx.dt_s, ctl.min_switch_s)) return {};
     const double p_req = std::clamp(request, ctl.engine_off_W, ctl.line.max_power_W());
     return {engine_mode::deliver, p_req, ctl.line.speed_for(p_req)};
   }

@@ -155,10 +155,7 @@ template <class Line>
 struct two_motor_control {
   static constexpr const char* name = "control";
 
-  struct state_type {
-    bool engine_on = false;
-    double since_switch_s = 1e9;
-  };
+  using state_type = engine_switch;
 
   Line line{};                   ///< the engine's best-efficiency line (best_efficiency_line)
   double soc_target = 0.6;
@@ -184,18 +181,13 @@ struct two_motor_control {
   [[nodiscard]] source_command command(state_type& s, const View& v) const noexcept {
     const double demand = v.preview.in.power_W;
     const double request = std::max(demand, 0.0) + v.loads_W + charge_gain_W * (soc_target - v.soc);
-    s.since_switch_s += v.ctx.dt_s;
     bool want = s.engine_on;
     if (!v.ctx.key) want = false;
     else if (v.soc < soc_low) want = true;
     else if (!s.engine_on) want = request > engine_on_W;
     else want = !(request < engine_off_W || v.soc > soc_high);
     const bool forced = !v.ctx.key || v.soc < soc_low;
-    if (want != s.engine_on && (s.since_switch_s >= min_switch_s || forced)) {
-      s.engine_on = want;
-      s.since_switch_s = 0.0;
-    }
-    if (!s.engine_on) return {};
+    if (!s.step(want, forced, v.ctx.dt_s, min_switch_s)) return {};
     const double p_req = std::clamp(request, engine_off_W, line.max_power_W());
     const auto& eng = v.drive.engine;
     const double w_lock = v.preview.locked_engine_rad_s;

@@ -255,17 +255,25 @@ inline constexpr double engine_cool_time_s = 3600.0;
   return b;
 }
 
+namespace detail {
+/// Bisection of [lo, hi], `iterations` halvings; `below(x)` says the root
+/// lies above x. Returns the last interval's midpoint.
+template <class Below>
+[[nodiscard]] double bisect(double lo, double hi, int iterations, Below below) {
+  for (int it = 0; it < iterations; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (below(mid) ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace detail
+
 /// Top speed on the level: where power_W equals the road-load power, m/s
 /// (bisection on [0, 150] m/s; road-load power rises with speed).
 [[nodiscard]] inline double top_speed_mps(const vehicle_body& b, double power_W) {
   const coastdown_coefficients c = b.coastdown ? *b.coastdown : coastdown_of(b);
-  double lo = 0.0, hi = 150.0;
-  if (c.force_N(hi) * hi < power_W) return hi;
-  for (int it = 0; it < 100; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (c.force_N(mid) * mid < power_W ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  if (c.force_N(150.0) * 150.0 < power_W) return 150.0;
+  return detail::bisect(0.0, 150.0, 100, [&](double v) { return c.force_N(v) * v < power_W; });
 }
 
 namespace detail {
@@ -330,12 +338,7 @@ template <std::size_t N>
     }
     return best;
   };
-  double lo = 0.1, hi = 10.0;
-  for (int it = 0; it < 60; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (peak_at(mid) < p_W ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  return bisect(0.1, 10.0, 60, [&](double k) { return peak_at(k) < p_W; });
 }
 
 /// The warm-up of a built engine (the constants above, by its displacement).
@@ -448,12 +451,10 @@ inline engine_map_data engine_for(const vehicle_spec& s, const std::string& data
 inline motor_map_data current_machine(motor_map_data m, std::vector<std::string>& notes) {
   const double peak = peak_efficiency(map_motor(m));
   if (!(peak < machine_peak_efficiency)) return m;
-  double lo = 0.0, hi = 1.0;  // peak(k) falls as k rises: above the target at lo, below at hi
-  for (int it = 0; it < 40; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (peak_efficiency(map_motor(scale_losses(m, mid))) > machine_peak_efficiency ? lo : hi) = mid;
-  }
-  const double k = 0.5 * (lo + hi);
+  // The peak falls as k rises: above the target near 0, below it at 1.
+  const double k = bisect(0.0, 1.0, 40, [&](double x) {
+    return peak_efficiency(map_motor(scale_losses(m, x))) > machine_peak_efficiency;
+  });
   notes.push_back(concat("machine ", m.id, ": losses x", fmt(k), " for a peak efficiency of ",
                          fmt(machine_peak_efficiency), " with its inverter (the map's ", fmt(peak), "), a current machine's"));
   return scale_losses(std::move(m), k);

@@ -6,6 +6,7 @@ option(HEVSIM_BUILD_EXAMPLES "Build the hevsim examples" ${PROJECT_IS_TOP_LEVEL}
 option(HEVSIM_BUILD_BENCH "Build the hevsim benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(HEVSIM_HEADER_CHECK "With the tests, compile every public header on its own" ON)
 option(HEVSIM_BUILD_FUZZ "Build the libFuzzer targets for the loaders (clang only)" OFF)
+option(HEVSIM_TEST_PCH "Precompile doctest and the external headers for the test executable" ON)
 option(HEVSIM_WERROR "Treat warnings as errors in hevsim's own tests, examples and benchmarks" OFF)
 
 # Default to an optimised build when hevsim is the main project and nothing was chosen.

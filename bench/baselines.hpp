@@ -1,5 +1,5 @@
 #pragma once
-// Two baselines for the composed default Passat (bench::default_passat()):
+// Three baselines for the composed default Passat (bench::default_passat()):
 //
 // - hand_written_passat: the same vehicle as one plain loop, with the
 //   physics of the composed conventional_vehicle (wheels, gearbox, engine
@@ -10,9 +10,12 @@
 // - virtual_passat_type: the same composition of parts with engine, gearbox
 //   and shift schedule behind abstract base classes (runtime polymorphism),
 //   run by simulate().
+// - speed_of_light: not the same vehicle but the least a conventional step
+//   can do (road load, a gear, one bilinear look-up); every vehicle's time
+//   is quoted as a ratio to it.
 //
-// cycle_bench.cpp checks that both give the composed vehicle's numbers
-// before it times anything.
+// cycle_bench.cpp checks that the first two give the composed vehicle's
+// numbers before it times anything.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -229,6 +232,79 @@ class hand_written_passat {
   table2d<linear_interp> fuel_;
   table1d<linear_interp> wot_, closed_;
   double t_lo_ = 0.0, t_hi_ = 0.0, w_lo_ = 0.0, w_hi_ = 0.0;
+};
+
+// ---------------------------------------------------------------------------
+// The speed of light: the least work a backward-facing conventional step
+// must do, written as plainly as possible. Road load from the trace (central
+// difference for the acceleration), a five-speed gear chosen by two wheel-
+// speed thresholds per gear, the engine's speed and torque (idling at rest
+// and in braking), and one bilinear look-up on an evenly spaced 16 × 16 fuel
+// map every step (index by division, no search). No limits, no counters, no ledger beyond the fuel: every vehicle
+// does at least this much, so the ratio of a vehicle's time to this loop's is
+// a machine-independent measure of the work it does beyond the minimum.
+
+/// The minimal conventional car, built from the default Passat's body,
+/// gearing and engine (its fuel map resampled onto the 16 × 16 grid).
+class speed_of_light {
+ public:
+  static constexpr int n = 16;
+
+  explicit speed_of_light(const vehicles::default_conventional<manual_gearbox_5>& v) {
+    const vehicle_body& b = v.body();
+    const auto& gb = v.shaft_part<0>().gearbox;
+    const auto& engine = v.drive().engine;
+    const engine_map_data& d = engine.data();
+    mass_kg_ = b.mass_kg;
+    aero_N_per_mps2_ = 0.5 * b.air_density * b.drag_coefficient * b.frontal_area_m2;
+    rolling_N_ = b.rolling_coefficient * b.mass_kg * b.gravity;
+    for (int g = 0; g < 5; ++g) wheel_to_engine_[g] = gb.final_drive_ratio * gb.ratio[g] / b.wheel_radius_m;
+    // Shift at 2200 rpm up and 1200 rpm down, as wheel (vehicle) speeds.
+    for (int g = 0; g < 5; ++g) {
+      up_mps_[g] = 2200.0 * units::rpm / wheel_to_engine_[g];
+      down_mps_[g] = 1200.0 * units::rpm / wheel_to_engine_[g];
+    }
+    w0_ = d.speed_rad_s[0];
+    t0_ = 0.0;
+    dw_ = (d.speed_rad_s[d.speed_rad_s.size() - 1] - w0_) / (n - 1);
+    dt_ = d.torque_Nm[d.torque_Nm.size() - 1] / (n - 1);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) fuel_W_[i][j] = engine.fuel(w0_ + i * dw_, t0_ + j * dt_).fuel_W;
+    idle_rad_s_ = std::max(engine.idle_speed(), w0_);
+  }
+
+  /// Fuel over the cycle, J.
+  [[nodiscard]] double run(const drive_cycle& c) const noexcept {
+    const std::size_t count = c.size();
+    const double* v = c.speed_mps.data();
+    const double h = c.dt_s;
+    double fuel_J = 0.0;
+    int g = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      const double speed = v[k];
+      const double a = (k == 0 || k + 1 == count) ? 0.0 : (v[k + 1] - v[k - 1]) / (2.0 * h);
+      const double p_W = (mass_kg_ * a + rolling_N_ + aero_N_per_mps2_ * speed * speed) * speed;
+      if (g < 4 && speed > up_mps_[g]) ++g;
+      else if (g > 0 && speed < down_mps_[g]) --g;
+      // Below idle the clutch slips at idle speed; braking and coasting idle.
+      const double w = std::max(speed * wheel_to_engine_[g], idle_rad_s_);
+      const double torque_Nm = p_W > 0.0 ? p_W / w : 0.0;
+      const double x = std::min((w - w0_) / dw_, n - 1.000001);
+      const double y = std::min(torque_Nm / dt_, n - 1.000001);
+      const int i = static_cast<int>(x), j = static_cast<int>(y);
+      const double fx = x - i, fy = y - j;
+      const double lo = fuel_W_[i][j] + fy * (fuel_W_[i][j + 1] - fuel_W_[i][j]);
+      const double hi = fuel_W_[i + 1][j] + fy * (fuel_W_[i + 1][j + 1] - fuel_W_[i + 1][j]);
+      fuel_J += (lo + fx * (hi - lo)) * h;
+    }
+    return fuel_J;
+  }
+
+ private:
+  double mass_kg_ = 0.0, aero_N_per_mps2_ = 0.0, rolling_N_ = 0.0;
+  double wheel_to_engine_[5] = {}, up_mps_[5] = {}, down_mps_[5] = {};
+  double w0_ = 0.0, t0_ = 0.0, dw_ = 1.0, dt_ = 1.0, idle_rad_s_ = 0.0;
+  double fuel_W_[n][n] = {};
 };
 
 // ---------------------------------------------------------------------------

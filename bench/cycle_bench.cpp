@@ -3,11 +3,14 @@
 // run's result) and with the full per-step trace. Reports real time per
 // cycle and steps per second (items processed).
 //
-// Baselines for the default Passat on the same cycles: the composed vehicle,
-// the same physics as one hand-written loop, and the same composition with
-// engine, gearbox and shift schedule behind virtual interfaces. Before any
-// timing, the program checks that all three give the same numbers and
-// aborts if not.
+// Baselines for the default Passat on the same cycles: the composed vehicle
+// (also on the cycle prepared once for its body), the same physics as one
+// hand-written loop, the same composition with
+// engine, gearbox and shift schedule behind virtual interfaces, and the
+// speed-of-light loop (the least a conventional step does; with --table
+// every row's time is also given as a ratio to it on the same cycle).
+// Before any timing, the program checks that the first three give the same
+// numbers and aborts if not.
 //
 //   cycle_bench [--table] [Google Benchmark flags]
 #include <benchmark/benchmark.h>
@@ -100,6 +103,7 @@ void register_baselines(const std::vector<std::shared_ptr<drive_cycle>>& cycles)
   auto composed = std::make_shared<const vehicles::default_conventional<manual_gearbox_5>>(bench::default_passat());
   auto hand = std::make_shared<const bench::hand_written_passat>(*composed);
   auto virt = std::make_shared<const bench::virtual_passat_type>(bench::make_virtual_passat(*composed));
+  auto light = std::make_shared<const bench::speed_of_light>(*composed);
   for (const auto& c : cycles) {
     const run_result r = simulate(*composed, *c);
     check_hand_written(r, hand->run(*c));
@@ -114,6 +118,33 @@ void register_baselines(const std::vector<std::shared_ptr<drive_cycle>>& cycles)
                                    for (auto _ : s) {
                                      const bench::hand_written_totals t = hand->run(*c);
                                      benchmark::DoNotOptimize(t.fuel_J);
+                                   }
+                                   s.SetItemsProcessed(static_cast<std::int64_t>(s.iterations() * c->size()));
+                                 })
+        ->Unit(benchmark::kMicrosecond)
+        ->Apply(bench::fastest_too);
+    // The composed vehicle on the cycle prepared once for its body (prepared_cycle).
+    auto prepared = std::make_shared<const prepared_cycle<>>(*c, composed->body());
+    if (simulate(*composed, *prepared).fuel_J != r.fuel_J) fail("prepared cycle: fuel differs from the plain run");
+    benchmark::RegisterBenchmark(("baseline/composed_prepared" + suffix).c_str(),
+                                 [composed, prepared](benchmark::State& s) {
+                                   for (auto _ : s) {
+                                     const run_result run = simulate(*composed, *prepared);
+                                     benchmark::DoNotOptimize(run.fuel_J);
+                                   }
+                                   s.SetItemsProcessed(static_cast<std::int64_t>(s.iterations() * prepared->cycle().size()));
+                                 })
+        ->Unit(benchmark::kMicrosecond)
+        ->Apply(bench::fastest_too);
+    // Same order of magnitude as the car it is drawn from, or the loop is not doing the work.
+    const double light_J = light->run(*c);
+    if (!(light_J > 0.3 * r.fuel_J && light_J < 3.0 * r.fuel_J))
+      fail("speed of light fuel " + std::to_string(light_J) + " J against the composed " + std::to_string(r.fuel_J));
+    benchmark::RegisterBenchmark(("baseline/speed_of_light" + suffix).c_str(),
+                                 [light, c](benchmark::State& s) {
+                                   for (auto _ : s) {
+                                     const double fuel_J = light->run(*c);
+                                     benchmark::DoNotOptimize(fuel_J);
                                    }
                                    s.SetItemsProcessed(static_cast<std::int64_t>(s.iterations() * c->size()));
                                  })

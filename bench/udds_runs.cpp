@@ -1,4 +1,4 @@
-// Runs one vehicle of bench::for_each_vehicle (or one of the two Passat
+// Runs one vehicle of bench::for_each_vehicle (or one of the three Passat
 // baselines) a given number of times over the UDDS, for instruction counts
 // under callgrind (scripts/instructions): the count of 3 runs minus that of
 // 1 run, halved, is the cost of one run without set-up and map loading.
@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   each("baseline/hand_written", [&] { return hand.run(udds).fuel_J; });
   const auto virt = bench::make_virtual_passat(passat);
   each("baseline/virtual", [&] { return hevsim::simulate(virt, udds).fuel_J; });
+  const bench::speed_of_light light(passat);
+  each("baseline/speed_of_light", [&] { return light.run(udds); });
   if (list) return 0;
   if (!found) {
     std::fprintf(stderr, "udds_runs: no vehicle '%s' (see --list)\n", want.c_str());

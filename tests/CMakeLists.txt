@@ -13,6 +13,16 @@ target_link_libraries(hevsim_tests PRIVATE doctest::doctest)
 # Lets tests write #include "support/....hpp".
 target_include_directories(hevsim_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 hevsim_add_program(hevsim_tests)
+# doctest and the external libraries parsed once for all the test files
+# instead of in each. Not the library itself: a header of all of hevsim
+# (290 MB precompiled) costs a light test file more to load than it saves
+# (docs/performance.md, "Compile time"). main.cpp defines doctest's
+# implementation before including it, so it is compiled without.
+if(HEVSIM_TEST_PCH)
+  target_precompile_headers(hevsim_tests PRIVATE <doctest/doctest.h> <Eigen/Core> <boost/hana.hpp>
+                            <nlohmann/json.hpp> <functional> <optional> <string> <vector>)
+  set_source_files_properties(main.cpp TARGET_DIRECTORY hevsim_tests PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
 # tests/data: bad-input corpus and other test-only files.
 target_compile_definitions(hevsim_tests PRIVATE
   HEVSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

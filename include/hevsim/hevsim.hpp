@@ -10,6 +10,7 @@
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/ledger.hpp>
 #include <hevsim/core/part_ledger.hpp>
+#include <hevsim/core/prepared_cycle.hpp>
 #include <hevsim/core/recorder.hpp>
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/road_load.hpp>

@@ -215,6 +215,26 @@ TEST_CASE("rint_battery: the Hawker pack reads OCV and resistance from the modul
   CHECK(b.nominal_voltage() == rel(27.0 * j["module_nominal_voltage_V"].get<double>()));  // 324 V
 }
 
+TEST_CASE("rint_battery: one located SoC reads the voltage and both resistances of the single look-ups") {
+  const rint_battery b = hawker_pack();
+  for (double soc : {0.0, 0.13, 0.4, 0.5, 0.9, 1.0}) {
+    CAPTURE(soc);
+    const rint_battery::at_soc a = b.at(soc);
+    CHECK(a.ocv_V == b.ocv(soc));
+    CHECK(a.r_discharge_ohm == b.discharge_resistance(soc));
+    CHECK(a.r_charge_ohm == b.charge_resistance(soc));
+  }
+  // By hand at 0.5 (as above): 27 × (12.161 + 12.434) / 2 V and 0.6615 Ω;
+  // 0.9: charge resistance 3.78 Ω.
+  CHECK(b.at(0.5).ocv_V == rel(27.0 * (12.161 + 12.434) / 2.0));
+  CHECK(b.at(0.5).r_discharge_ohm == rel(0.6615));
+  CHECK(b.at(0.9).r_charge_ohm == rel(3.78));
+  // The power limits agree whether given the state or the located SoC.
+  const battery_state s{0.5};
+  CHECK(b.max_discharge_W(s) == b.max_discharge_W(b.at(0.5)));
+  CHECK(b.max_charge_W(s) == b.max_charge_W(b.at(0.5)));
+}
+
 TEST_CASE("rint_battery: parallel strings divide the resistance and multiply the capacity") {
   const rint_battery b(io::load_battery_module(hawker_path), {27, 2, 22.0});
   CHECK(b.discharge_resistance(0.5) == rel(0.6615 / 2.0));  // R_pack = R_mod·27/2

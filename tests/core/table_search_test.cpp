@@ -73,3 +73,43 @@ TEST_CASE("table search: outside the axis the edge intervals are used") {
   CHECK(above.outside);
   CHECK(above.t == doctest::Approx(2.0));  // (19 − 1) / (10 − 1)
 }
+
+TEST_CASE("table search: locate_near gives locate's answer whatever the hint") {
+  // Hints right, one off, far off, out of range and negative: the answer
+  // is the definition's interval every time (a stale hint only costs time).
+  const axis a("x", hevsim_test::vec({0.0, 1.0, 3.0, 6.0, 10.0, 15.0}));
+  for (double x : {-1.0, 0.0, 0.5, 1.0, 2.9, 3.0, 7.0, 10.0, 14.99, 15.0, 16.0}) {
+    const axis::position want = a.locate(x);
+    for (Eigen::Index hint : {Eigen::Index{-1}, Eigen::Index{0}, Eigen::Index{2}, Eigen::Index{4}, Eigen::Index{9}}) {
+      CAPTURE(x);
+      CAPTURE(hint);
+      const axis::position got = a.locate_near(x, hint);
+      CHECK(got.i == want.i);
+      CHECK(got.t == want.t);
+      CHECK(got.outside == want.outside);
+    }
+  }
+}
+
+TEST_CASE("table search: a position found once reads several tables as their own look-ups do") {
+  const axis x("x", hevsim_test::vec({0.0, 2.0, 4.0}));
+  const hevsim::table1d<> f("f", x, hevsim_test::vec({1.0, 3.0, 4.0}));
+  const hevsim::table1d<> g("g", x, hevsim_test::vec({-2.0, 0.0, 8.0}));
+  const hevsim::table1d<hevsim::nearest_cell> h("h", x, hevsim_test::vec({5.0, 6.0, 7.0}));
+  for (double q : {-1.0, 0.5, 1.0, 3.0, 4.0, 9.0}) {
+    CAPTURE(q);
+    const axis::position at = x.locate(q);
+    CHECK(f.at(at).value == f(q).value);
+    CHECK(g.at(at).value == g(q).value);
+    CHECK(h.at(at).value == h(q).value);
+    CHECK(h.at(at).outside == h(q).outside);
+  }
+  // By hand: at x = 3, halfway between 2 and 4: f = 3.5, g = 4, h ties low to 6.
+  const axis::position mid = x.locate(3.0);
+  CHECK(f.at(mid).value == doctest::Approx(3.5));
+  CHECK(g.at(mid).value == doctest::Approx(4.0));
+  CHECK(h.at(mid).value == 6.0);
+  CHECK(x.same_grid(axis("y", hevsim_test::vec({0.0, 2.0, 4.0}))));
+  CHECK_FALSE(x.same_grid(axis("y", hevsim_test::vec({0.0, 2.0, 4.0}), hevsim::extrapolation::linear)));
+  CHECK_FALSE(x.same_grid(axis("y", hevsim_test::vec({0.0, 2.0}))));
+}

@@ -19,7 +19,14 @@
 
 namespace hevsim_test {
 
-inline std::string data_path(const std::string& rel) { return std::string(HEVSIM_DATA_DIR) + "/" + rel; }
+// Appended in place: GCC 12 warns (-Warray-bounds, a false positive) on the
+// chained operator+ of a temporary once the library is precompiled.
+inline std::string data_path(const std::string& rel) {
+  std::string path(HEVSIM_DATA_DIR);
+  path += '/';
+  path += rel;
+  return path;
+}
 
 /// The component data every builder draws on, loaded on first use.
 struct vehicle_data {

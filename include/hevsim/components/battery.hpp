@@ -245,23 +245,37 @@ class rint_battery {
     return r_chg_(soc).value * p_.series / p_.parallel;
   }
 
+  /// The pack's open-circuit voltage (V) and resistances (Ω) at one SoC,
+  /// the SoC located once on the axis the three tables share.
+  struct at_soc {
+    double ocv_V, r_discharge_ohm, r_charge_ohm;
+  };
+  [[nodiscard]] at_soc at(double soc) const noexcept {
+    const axis::position x = ocv_.x().locate(soc);
+    return {ocv_.at(x).value * p_.series, r_dis_.at(x).value * p_.series / p_.parallel,
+            r_chg_.at(x).value * p_.series / p_.parallel};
+  }
+
   /// Largest deliverable power: Voc²/4R, or less where the terminal voltage
   /// would fall below the minimum first.
-  [[nodiscard]] double max_discharge_W(const battery_state& s) const noexcept {
-    const double v = ocv(s.soc), r = discharge_resistance(s.soc);
+  [[nodiscard]] double max_discharge_W(const battery_state& s) const noexcept { return max_discharge_W(at(s.soc)); }
+  [[nodiscard]] double max_discharge_W(const at_soc& a) const noexcept {
+    const double v = a.ocv_V, r = a.r_discharge_ohm;
     if (v_min_ >= v) return 0.0;
     if (v_min_ <= 0.5 * v) return v * v / (4.0 * r);
     return v_min_ * (v - v_min_) / r;
   }
   /// Largest acceptable charge power (<= 0): terminal voltage at most the maximum.
-  [[nodiscard]] double max_charge_W(const battery_state& s) const noexcept {
-    const double v = ocv(s.soc), r = charge_resistance(s.soc);
+  [[nodiscard]] double max_charge_W(const battery_state& s) const noexcept { return max_charge_W(at(s.soc)); }
+  [[nodiscard]] double max_charge_W(const at_soc& a) const noexcept {
+    const double v = a.ocv_V, r = a.r_charge_ohm;
     return v_max_ <= v ? 0.0 : -v_max_ * (v_max_ - v) / r;
   }
 
   [[nodiscard]] battery_output step(battery_state& s, double demand_W, double dt) const noexcept {
-    return detail::rint_step(s, demand_W, dt, ocv(s.soc), discharge_resistance(s.soc), charge_resistance(s.soc),
-                             max_discharge_W(s), max_charge_W(s), capacity_Ah_, coulombic_, p_.soc_min, p_.soc_max);
+    const at_soc a = at(s.soc);  // one search of the SoC axis for the step
+    return detail::rint_step(s, demand_W, dt, a.ocv_V, a.r_discharge_ohm, a.r_charge_ohm, max_discharge_W(a),
+                             max_charge_W(a), capacity_Ah_, coulombic_, p_.soc_min, p_.soc_max);
   }
 
   [[nodiscard]] double nominal_voltage() const noexcept { return v_nom_; }

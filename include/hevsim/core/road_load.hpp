@@ -33,6 +33,7 @@ struct coastdown_coefficients {
   [[nodiscard]] constexpr double force_N(double v_mps) const noexcept {
     return a_N + b_N_per_mps * v_mps + c_N_per_mps2 * v_mps * v_mps;
   }
+  bool operator==(const coastdown_coefficients&) const = default;
 };
 
 /// The body a powertrain drives: mass, drag, rolling resistance, wheels.
@@ -75,6 +76,8 @@ struct vehicle_body {
                                         " N/(m/s)²) is negative at some speed: B² >= 4·A·C"));
     }
   }
+  /// Equal bodies give equal road loads (a prepared cycle is checked by it).
+  bool operator==(const vehicle_body&) const = default;
 };
 
 /// The A/B/C curve of a Cd·A/Crr body: A = Crr·m·g, B = 0, C = ½·ρ·Cd·A.

@@ -78,6 +78,12 @@ class axis {
   [[nodiscard]] const std::string& name() const noexcept { return name_; }
   [[nodiscard]] extrapolation extrapolation_policy() const noexcept { return ext_; }
 
+  /// Whether `o` has the same points and extrapolation, so that a position
+  /// located on one serves the other.
+  [[nodiscard]] bool same_grid(const axis& o) const noexcept {
+    return ext_ == o.ext_ && x_.size() == o.x_.size() && x_ == o.x_;
+  }
+
   /// Interval and fraction for linear interpolation.
   [[nodiscard]] position locate(double x) const noexcept {
     const Eigen::Index n = x_.size();
@@ -94,13 +100,26 @@ class axis {
     return {lo, (x - p[lo]) / (p[lo + 1] - p[lo]), false};
   }
 
+  /// The same as locate(x), found faster when x lies in interval `hint`
+  /// (a trace that moves smoothly stays in the bracket of its last step):
+  /// the hint is checked first, and any other answer falls back to the
+  /// search, so a wrong or stale hint only costs time.
+  [[nodiscard]] position locate_near(double x, Eigen::Index hint) const noexcept {
+    const Eigen::Index last = x_.size() - 2;
+    const double* p = x_.data();
+    if (hint >= 0 && hint <= last && x >= p[hint] && (x < p[hint + 1] || (hint == last && x == p[last + 1])))
+      return {hint, (x - p[hint]) / (p[hint + 1] - p[hint]), false};
+    return locate(x);
+  }
+
+  /// Index of the point nearest to a located query, as nearest() gives it.
+  [[nodiscard]] static std::pair<Eigen::Index, bool> nearest(const position& pos) noexcept {
+    return {pos.t <= 0.5 ? pos.i : pos.i + 1, pos.outside};
+  }
+
   /// Index of the nearest point, by the midpoints between points (a query
   /// on a midpoint goes to the lower point); edges clamp.
-  [[nodiscard]] std::pair<Eigen::Index, bool> nearest(double x) const noexcept {
-    const position pos = locate(x);
-    if (pos.outside) return {pos.t <= 0.5 ? pos.i : pos.i + 1, true};
-    return {pos.t <= 0.5 ? pos.i : pos.i + 1, false};
-  }
+  [[nodiscard]] std::pair<Eigen::Index, bool> nearest(double x) const noexcept { return nearest(locate(x)); }
 
  private:
   /// The interval [lo, lo+1] with x[lo] <= x < x[lo+1] (x == back() lands in
@@ -153,12 +172,16 @@ class table1d {
     detail::check_finite(name_, v_.data(), v_.size());
   }
 
-  [[nodiscard]] sample operator()(double x) const noexcept {
+  [[nodiscard]] sample operator()(double x) const noexcept { return at(x_.locate(x)); }
+
+  /// The value at a position located on this table's axis (or on an axis
+  /// with the same points and extrapolation): find the position once,
+  /// evaluate several tables at it.
+  [[nodiscard]] sample at(const axis::position& p) const noexcept {
     if constexpr (std::same_as<Lookup, nearest_cell>) {
-      const auto [k, out] = x_.nearest(x);
+      const auto [k, out] = axis::nearest(p);
       return {v_[k], out};
     } else {
-      const auto p = x_.locate(x);
       return {detail::lerp(v_[p.i], v_[p.i + 1], p.t), p.outside};
     }
   }
@@ -189,14 +212,15 @@ class table2d {
     detail::check_finite(name_, v_.data(), v_.size());
   }
 
-  [[nodiscard]] sample operator()(double r, double c) const noexcept {
+  [[nodiscard]] sample operator()(double r, double c) const noexcept { return at(r_.locate(r), c_.locate(c)); }
+
+  /// The value at positions located on the row and column axes (see table1d::at).
+  [[nodiscard]] sample at(const axis::position& pr, const axis::position& pc) const noexcept {
     if constexpr (std::same_as<Lookup, nearest_cell>) {
-      const auto [i, oi] = r_.nearest(r);
-      const auto [j, oj] = c_.nearest(c);
+      const auto [i, oi] = axis::nearest(pr);
+      const auto [j, oj] = axis::nearest(pc);
       return {v_(i, j), oi || oj};
     } else {
-      const auto pr = r_.locate(r);
-      const auto pc = c_.locate(c);
       const double lo = detail::lerp(v_(pr.i, pc.i), v_(pr.i, pc.i + 1), pc.t);
       const double hi = detail::lerp(v_(pr.i + 1, pc.i), v_(pr.i + 1, pc.i + 1), pc.t);
       return {detail::lerp(lo, hi, pr.t), pr.outside || pc.outside};

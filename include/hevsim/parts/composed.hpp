@@ -240,8 +240,13 @@ class composed<Wheels, chain<Shaft...>, Drive_, dc_bus<B, BusParts...>, Control,
   }
 
   [[nodiscard]] output_type step(state_type& s, const drive_cycle& c, std::size_t k) const noexcept {
+    return step(s, c, k, road_load<Accel>(p_.body, c, k));
+  }
+  /// The same step with the road load of sample k given (a prepared_cycle's,
+  /// computed once for this body and acceleration scheme).
+  [[nodiscard]] output_type step(state_type& s, const drive_cycle& c, std::size_t k,
+                                 const road_demand& d) const noexcept {
     output_type out;
-    const road_demand d = road_load<Accel>(p_.body, c, k);
     const step_context ctx{c, k, c.dt_s, c.key_is_on(k), d, wheels_.moving(d)};
 
     // 1.–2. Wheels, then the shaft chain toward the drive: configured and

@@ -109,6 +109,16 @@ TEST_CASE("table search: a position found once reads several tables as their own
   CHECK(f.at(mid).value == doctest::Approx(3.5));
   CHECK(g.at(mid).value == doctest::Approx(4.0));
   CHECK(h.at(mid).value == 6.0);
+  // 3-D: two planes of 2 × 2, v = 100·i + 10·j + k at the corners; at the
+  // centre of the cube the trilinear value is the mean, 55.5.
+  const axis a("a", hevsim_test::vec({0.0, 1.0})), b("b", hevsim_test::vec({0.0, 1.0})), c("c", hevsim_test::vec({0.0, 1.0}));
+  const hevsim::table3d<> cube("cube", a, b, c, hevsim_test::vec({0.0, 1.0, 10.0, 11.0, 100.0, 101.0, 110.0, 111.0}));
+  CHECK(cube.at(a.locate(0.5), b.locate(0.5), c.locate(0.5)).value == doctest::Approx(55.5));
+  for (double q : {-0.5, 0.25, 0.9, 1.5}) {
+    CAPTURE(q);
+    CHECK(cube.at(a.locate(q), b.locate(0.3), c.locate(1.0 - q)).value == cube(q, 0.3, 1.0 - q).value);
+    CHECK(cube.at(a.locate(q), b.locate(0.3), c.locate(1.0 - q)).outside == cube(q, 0.3, 1.0 - q).outside);
+  }
   CHECK(x.same_grid(axis("y", hevsim_test::vec({0.0, 2.0, 4.0}))));
   CHECK_FALSE(x.same_grid(axis("y", hevsim_test::vec({0.0, 2.0, 4.0}), hevsim::extrapolation::linear)));
   CHECK_FALSE(x.same_grid(axis("y", hevsim_test::vec({0.0, 2.0}))));

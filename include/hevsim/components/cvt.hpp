@@ -103,11 +103,15 @@ class pushbelt_cvt {
     if (!(w > 0.0)) return f;
     // Driving: input = out + L; coasting (out < 0): input = out + L as well
     // (the wheels supply the loss), with the loss at the mirrored torque.
+    // Ratio and speed stay put while the loss converges: located once, the
+    // iteration searches only the torque axis (the same look-up as loss_W).
+    const axis::position at_ratio = eff_.axis0().locate(ratio), at_speed = eff_.axis2().locate(w);
+    auto efficiency_at = [&](double t_in) { return eff_.at(at_ratio, eff_.axis1().locate(std::abs(t_in)), at_speed); };
     double loss = initial_loss_W;
     f.converged = false;
     for (int it = 1; it <= p_.max_iterations; ++it) {
       const double t_in = (output_W + loss) / w;
-      const double next = loss_W(ratio, t_in, w);
+      const double next = std::abs(t_in * w) * (1.0 - efficiency_at(t_in).value);
       f.iterations = it;
       const bool done = std::abs(next - loss) < p_.tolerance_W;
       loss = next;
@@ -116,7 +120,7 @@ class pushbelt_cvt {
         break;
       }
     }
-    f.outside_map = efficiency(ratio, (output_W + loss) / w, w).outside;
+    f.outside_map = efficiency_at((output_W + loss) / w).outside;
     f.loss_W = loss;
     f.input_W = output_W + loss;
     return f;

@@ -258,15 +258,17 @@ class table3d {
   }
 
   [[nodiscard]] sample operator()(double a, double b, double c) const noexcept {
+    return at(a_.locate(a), b_.locate(b), c_.locate(c));
+  }
+
+  /// The value at positions located on the three axes (see table1d::at).
+  [[nodiscard]] sample at(const axis::position& pa, const axis::position& pb, const axis::position& pc) const noexcept {
     if constexpr (std::same_as<Lookup, nearest_cell>) {
-      const auto [i, oi] = a_.nearest(a);
-      const auto [j, oj] = b_.nearest(b);
-      const auto [k, ok] = c_.nearest(c);
+      const auto [i, oi] = axis::nearest(pa);
+      const auto [j, oj] = axis::nearest(pb);
+      const auto [k, ok] = axis::nearest(pc);
       return {at(i, j, k), oi || oj || ok};
     } else {
-      const auto pa = a_.locate(a);
-      const auto pb = b_.locate(b);
-      const auto pc = c_.locate(c);
       auto plane = [&](Eigen::Index i) {
         const double lo = detail::lerp(at(i, pb.i, pc.i), at(i, pb.i, pc.i + 1), pc.t);
         const double hi = detail::lerp(at(i, pb.i + 1, pc.i), at(i, pb.i + 1, pc.i + 1), pc.t);

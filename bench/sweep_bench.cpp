@@ -114,9 +114,9 @@ void BM_Sweep_PassatFinalDrive_Prepared(benchmark::State& state) {
   opt.threads = static_cast<unsigned>(state.range(0));
   const std::size_t n = built.size() * prepared.size();
   for (auto _ : state) {
-    const std::vector<run_result> r = run_sweep(
-        n, [&](std::size_t i) { return simulate(built[i / prepared.size()], prepared[i % prepared.size()]); }, opt);
-    benchmark::DoNotOptimize(r.back().fuel_J);
+    const sweep_results r = sweep(
+        built, prepared, [](const passat_type& v) -> const passat_type& { return v; }, opt);
+    benchmark::DoNotOptimize(r.runs.back().fuel_J);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
   state.SetLabel("items = vehicle-cycles");

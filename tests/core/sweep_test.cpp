@@ -127,6 +127,37 @@ TEST_CASE("sweep: a grid of vehicles is bit-identical on 1 and 2 and 4 threads a
   CHECK(one.at(5, 0).fuel_J > one.at(0, 0).fuel_J);
 }
 
+TEST_CASE("sweep: over cycles prepared for one body it equals the sweep over the plain cycles bit for bit") {
+  // A powertrain sweep: one body, three accessory loads; the road load of
+  // each cycle is computed once for that body instead of once per job.
+  const passat_grid g;
+  const std::vector<double> accessories_W{300.0, 500.0, 900.0};
+  const auto with_accessories = [](double acc_W) {
+    hevsim_test::vehicle_knobs k = hevsim_test::passat_knobs();
+    k.accessory_W = acc_W;
+    return hevsim_test::make_conv_manual<hevsim_test::conv_manual_default>(k);
+  };
+  const vehicle_body body = with_accessories(0.0).body();
+  std::vector<prepared_cycle<>> prepared;
+  for (const drive_cycle& c : g.cycles) prepared.emplace_back(c, body);
+  const auto plain = sweep(accessories_W, g.cycles, with_accessories, threads(2));
+  const auto fast = sweep(accessories_W, prepared, with_accessories, threads(2));
+  REQUIRE(fast.runs.size() == plain.runs.size());
+  for (std::size_t i = 0; i < plain.runs.size(); ++i) {
+    CAPTURE(i);
+    CHECK(hevsim_test::bit_identical(fast.runs[i], plain.runs[i]));
+  }
+  CHECK(plain.at(2, 0).fuel_J > plain.at(0, 0).fuel_J);  // more accessory load, more fuel
+  // A variant with another body fails its job, naming the field.
+  const auto heavier = [](double) { return passat_with(hevsim_test::body(1700, 0.34, 1.9, 0.0065)); };
+  try {
+    (void)sweep(accessories_W, prepared, heavier, threads(1));
+    FAIL("expected a sweep_error");
+  } catch (const sweep_error& e) {
+    CHECK(hevsim_test::contains(e.what(), "mass_kg"));
+  }
+}
+
 TEST_CASE("sweep: an invalid cycle is rejected before any job runs") {
   passat_grid g;
   g.cycles[1].speed_mps[3] = -1.0;

@@ -33,6 +33,7 @@
 
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/error.hpp>
+#include <hevsim/core/prepared_cycle.hpp>
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/simulate.hpp>
 
@@ -223,23 +224,37 @@ struct sweep_results {
   [[nodiscard]] const run_result& at(std::size_t v, std::size_t c) const { return runs.at(v * cycle_count + c); }
 };
 
+namespace detail {
+template <class C>
+inline constexpr bool is_prepared_cycle = false;
+template <class A>
+inline constexpr bool is_prepared_cycle<prepared_cycle<A>> = true;
+}  // namespace detail
+
 /// Runs `make_powertrain(variants[v])` on `cycles[c]` for every v and c,
 /// one job per (v, c), and returns the runs variant-major (see
 /// sweep_results). `make_powertrain` is called once per job, on a worker
-/// thread, through a const reference: it must return a Powertrain and be
-/// safe to call concurrently (load maps and other shared data once, before
-/// the sweep, and capture them by const reference).
+/// thread, through a const reference: it must return a Powertrain (or a
+/// const reference to one built before the sweep, so that no job copies
+/// maps) and be safe to call concurrently (load maps and other shared data
+/// once, before the sweep, and capture them by const reference).
+/// `cycles` are drive cycles or cycles prepared for the variants' one body
+/// (prepared_cycle: a sweep over the powertrain then computes the road load
+/// once, not once per job).
 /// @throws data_error naming the cycle if a cycle is invalid (checked before
-/// any job starts); sweep_error as run_sweep does, naming the job.
-template <class Variants, class MakePowertrain>
+/// any job starts); sweep_error as run_sweep does, naming the job (a
+/// variant whose body is not the prepared one fails its job).
+template <class Variants, class MakePowertrain, class Cycle>
   requires std::ranges::random_access_range<const Variants> && std::ranges::sized_range<const Variants> &&
-           std::invocable<const MakePowertrain&, std::ranges::range_reference_t<const Variants>>
-[[nodiscard]] sweep_results sweep(const Variants& variants, const std::vector<drive_cycle>& cycles,
+           std::invocable<const MakePowertrain&, std::ranges::range_reference_t<const Variants>> &&
+           (std::same_as<Cycle, drive_cycle> || detail::is_prepared_cycle<Cycle>)
+[[nodiscard]] sweep_results sweep(const Variants& variants, const std::vector<Cycle>& cycles,
                                   const MakePowertrain& make_powertrain, const sweep_options& options = {}) {
   using powertrain_type =
       std::remove_cvref_t<std::invoke_result_t<const MakePowertrain&, std::ranges::range_reference_t<const Variants>>>;
   static_assert(Powertrain<powertrain_type>, "sweep: make_powertrain(variant) must return a Powertrain");
-  for (const auto& c : cycles) c.validate();
+  if constexpr (std::same_as<Cycle, drive_cycle>)
+    for (const auto& c : cycles) c.validate();  // a prepared cycle was validated when prepared
   sweep_results out;
   out.variant_count = static_cast<std::size_t>(std::ranges::size(variants));
   out.cycle_count = cycles.size();

@@ -18,26 +18,10 @@ namespace {
 
 using namespace hevsim;
 
+// Every total, account and counter to the bit (hevsim_test::bit_identical),
+// and the parts' own books, which it does not cover.
 void check_same_run(const run_result& a, const run_result& b) {
-  CHECK(a.fuel_J == b.fuel_J);
-  CHECK(a.final_soc == b.final_soc);
-  CHECK(a.distance_m == b.distance_m);
-  CHECK(a.engine_output_J == b.engine_output_J);
-  detail::for_each_member(a.ledger.sources, [&](const char* n, double v) {
-    CAPTURE(n);
-    double w = 0.0;
-    detail::for_each_member(b.ledger.sources, [&](const char* m, double x) { if (std::string(m) == n) w = x; });
-    CHECK(v == w);
-  });
-  CHECK(a.ledger.total_sinks() == b.ledger.total_sinks());
-  CHECK(a.ledger.total_stored() == b.ledger.total_stored());
-  CHECK(a.ledger.sinks.aero == b.ledger.sinks.aero);
-  CHECK(a.ledger.sinks.brakes == b.ledger.sinks.brakes);
-  CHECK(a.ledger.stored.kinetic == b.ledger.stored.kinetic);
-  CHECK(a.ledger.stored.potential == b.ledger.stored.potential);
-  CHECK(a.counters.shifts.steps == b.counters.shifts.steps);
-  CHECK(a.counters.trace_missed.steps == b.counters.trace_missed.steps);
-  CHECK(a.counters.engine_on.steps == b.counters.engine_on.steps);
+  CHECK(hevsim_test::bit_identical(a, b));
   REQUIRE(a.parts.accounts.size() == b.parts.accounts.size());
   for (std::size_t i = 0; i < a.parts.accounts.size(); ++i) {
     CAPTURE(a.parts.accounts[i].name);

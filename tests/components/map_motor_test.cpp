@@ -228,6 +228,29 @@ TEST_CASE("map_motor: the intermittent torque envelope is the continuous one tim
   CHECK(m.max_speed() == rel(7500.0 * 2.0 * units::pi / 60.0));
 }
 
+TEST_CASE("map_motor: envelope gives both limits at a speed, and envelope_of falls back to min and max torque") {
+  const map_motor m = sr218();
+  const double w2750 = 2750.0 * 2.0 * units::pi / 60.0;  // halfway 2500 (137) → 3000 (112), as above
+  const torque_envelope e = m.envelope(w2750);
+  CHECK(e.max_Nm == rel(124.5 * 1.65625));
+  CHECK(e.min_Nm == rel(-124.5 * 1.65625));
+  // The one search must give exactly what the two separate look-ups give,
+  // on the axis, between points and beyond both ends.
+  for (const double w : {-10.0, 0.0, 100.0, w2750, 700.0, m.max_speed(), 2.0 * m.max_speed()}) {
+    const torque_envelope ew = envelope_of(m, w);
+    CHECK(ew.max_Nm == m.max_torque(w));
+    CHECK(ew.min_Nm == m.min_torque(w));
+  }
+  // A machine type with only min_torque and max_torque (no envelope()).
+  struct bare_machine {
+    double min_torque(double w) const noexcept { return -w; }
+    double max_torque(double w) const noexcept { return 2.0 * w; }
+  };
+  const torque_envelope b = envelope_of(bare_machine{}, 3.0);
+  CHECK(b.min_Nm == -3.0);
+  CHECK(b.max_Nm == 6.0);
+}
+
 TEST_CASE("map_motor: scale_torque by one third divides the torque axis, envelopes and power map by 3") {
   const nlohmann::json j = sr218_json();
   const motor_map_data d = io::load_motor_map(sr218_path);

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include <hevsim/components/torque_envelope.hpp>
 #include <hevsim/components/thesis_lookup.hpp>
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/table.hpp>
@@ -138,6 +139,12 @@ class map_motor {
   [[nodiscard]] double min_torque(double speed_rad_s) const noexcept {
     return regen_(speed_rad_s).value * d_.overtorque_factor;
   }
+  /// Both intermittent limits at a speed: min_torque and max_torque, with one
+  /// search of the speed axis the two curves share.
+  [[nodiscard]] torque_envelope envelope(double speed_rad_s) const noexcept {
+    const axis::position at = max_.x().locate(speed_rad_s);
+    return {regen_.at(at).value * d_.overtorque_factor, max_.at(at).value * d_.overtorque_factor};
+  }
   [[nodiscard]] double max_speed() const noexcept { return d_.speed_rad_s[d_.speed_rad_s.size() - 1]; }
   /// Largest torque-axis value of the map, N·m (the thesis's gearbox reference).
   [[nodiscard]] double map_torque_max() const noexcept { return d_.torque_Nm[d_.torque_Nm.size() - 1]; }
@@ -180,7 +187,10 @@ class map_motor {
 /// numbers says little), motoring or generating, as `run` computes it.
 [[nodiscard]] inline double peak_efficiency(const map_motor& m) {
   const motor_map_data& d = m.data();
-  const auto inside = [&](double t, double w) { return t <= m.max_torque(w) && t >= m.min_torque(w); };
+  const auto inside = [&](double t, double w) {
+    const torque_envelope e = m.envelope(w);
+    return t <= e.max_Nm && t >= e.min_Nm;
+  };
   double p_max = 0.0;
   for (Eigen::Index i = 0; i < d.torque_Nm.size(); ++i)
     for (Eigen::Index j = 0; j < d.speed_rad_s.size(); ++j)

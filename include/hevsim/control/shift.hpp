@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include <hevsim/components/gearbox.hpp>
+#include <hevsim/components/torque_envelope.hpp>
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/units.hpp>
 
@@ -124,14 +125,14 @@ struct least_power_gear {
       bool feasible;
       double power_W;
     };
-    // Each gear is evaluated once, with one look-up of each torque limit.
+    // Each gear is evaluated once: one search for both torque limits, one map look-up.
     auto evaluate = [&](std::size_t g) {
       const double w_in = gb.input_speed(g, q.wheel_speed);
       const double eta = gb.gear_efficiency(g, w_in) * gb.final_drive_efficiency;
       const double p_in = q.output_power_W >= 0.0 ? q.output_power_W / eta : q.output_power_W * eta;
       const double w = w_in * machine_ratio, t = p_in / w;
       if (!(w <= m.max_speed())) return option{false, 1e300};
-      const double t_max = m.max_torque(w), t_min = m.min_torque(w);
+      const auto [t_min, t_max] = envelope_of(m, w);
       const double tc = t > t_max ? t_max : (t < t_min ? t_min : t);
       return option{t <= t_max && t >= t_min, m.run(w, tc).electrical_W};
     };

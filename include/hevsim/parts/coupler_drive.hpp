@@ -108,7 +108,7 @@ struct coupler_drive {
     // absorb first throttles the engine back.
     const double w_m = w_s * motor_ratio;
     double t_m = (v.shaft_W - p_eng) / w_m;
-    const double t_hi = motor.max_torque(w_m), t_lo = motor.min_torque(w_m);
+    const auto [t_lo, t_hi] = envelope_of(motor, w_m);
     if (t_m > t_hi || t_m < t_lo) {
       b.events.motor_torque_limited = true;
       b.events.motor_torque_excess_Nm = t_m > t_hi ? t_m - t_hi : t_lo - t_m;

@@ -61,7 +61,7 @@ struct electric_machine {
     v.speed_rad_s = in.speed_rad_s;
     v.demand_W = in.power_W;
     v.torque_Nm = in.power_W / in.speed_rad_s;
-    const double t_hi = machine.max_torque(v.speed_rad_s), t_lo = machine.min_torque(v.speed_rad_s);
+    const auto [t_lo, t_hi] = envelope_of(machine, v.speed_rad_s);
     if (v.torque_Nm > t_hi) {
       v.excess_Nm = v.torque_Nm - t_hi;
       v.missed_W = (v.torque_Nm - t_hi) * v.speed_rad_s;

@@ -85,7 +85,8 @@ struct p2_drive {
     double t_m = 0.0;
     motor_point mp{0, 0, 0, 0, false, false};
     if (ctx.moving) {
-      t_m = rest_within_envelope(dl, in, p_eng, true, w_m, motor.min_torque(w_m), motor.max_torque(w_m), b);
+      const torque_envelope e = envelope_of(motor, w_m);
+      t_m = rest_within_envelope(dl, in, p_eng, true, w_m, e.min_Nm, e.max_Nm, b);
       if (coupled) t_e = p_eng / w_e;  // throttled back if the motor could not absorb the charge
       mp = motor.run(w_m, t_m);
       b.events.motor_map_outside = b.events.motor_map_outside || mp.outside_map;

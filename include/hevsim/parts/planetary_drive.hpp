@@ -98,7 +98,8 @@ struct planetary_drive {
       t_e = std::min(cmd.power_W / w_e, engine.max_torque(w_e));
       // MG1 must react Ts = −Te·Ns/(Ns+Nr) within its envelope.
       const double w_s0 = pg.sun_speed(w_e, w_r);
-      const double ts_limit = std::min(mg1.max_torque(w_s0), -mg1.min_torque(w_s0));
+      const torque_envelope e1 = envelope_of(mg1, w_s0);
+      const double ts_limit = std::min(e1.max_Nm, -e1.min_Nm);
       t_e = std::min(t_e, ts_limit * (pg.ns() + pg.nr()) / pg.ns());
     }
     const double w_s = pg.sun_speed(w_e, w_r);
@@ -109,7 +110,7 @@ struct planetary_drive {
     // the wheels keep the rest (limit_at_wheels).
     double t_m = ctx.moving ? v.ring_W / w_r + split.ring_Nm : 0.0;
     if (ctx.moving) {
-      const double t_hi = mg2.max_torque(w_r), t_lo = mg2.min_torque(w_r);
+      const auto [t_lo, t_hi] = envelope_of(mg2, w_r);
       if (t_m > t_hi || t_m < t_lo) {
         b.events.motor_torque_limited = true;
         b.events.motor_torque_excess_Nm = t_m > t_hi ? t_m - t_hi : t_lo - t_m;

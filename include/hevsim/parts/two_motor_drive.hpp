@@ -113,7 +113,8 @@ struct two_motor_drive {
     double t_m = 0.0;
     motor_point m2{0, 0, 0, 0, false, false};
     if (ctx.moving) {
-      t_m = rest_within_envelope(dl, in, to_shaft, locked, w_m, mg2.min_torque(w_m), mg2.max_torque(w_m), b);
+      const torque_envelope e = envelope_of(mg2, w_m);
+      t_m = rest_within_envelope(dl, in, to_shaft, locked, w_m, e.min_Nm, e.max_Nm, b);
       if (locked && to_shaft != p_eng) {  // throttled back: MG2 could not absorb the charge
         p_eng = to_shaft;
         t_e = p_eng / w_e;

@@ -264,11 +264,17 @@ inline std::vector<test_car_prediction> test_car_section(std::ostream& os) {
         "- gearbox: the generic n-speed set, a geometric progression with the spread of a production box of that "
         "gear count (a CVT: a ratio spread of "
      << fmt(hevsim::vehicle::modern_cvt_spread, 0)
-     << ", its ratio on the engine's best-efficiency line); drag and mesh losses with CO2MPAS's constants; "
+     << ", its ratio on the engine's best-efficiency line but, driving, never below the converter's lock-up "
+        "speed of "
+     << fmt(hevsim::vehicle::cvt_lockup_min_rpm, 0)
+     << " rpm); drag and mesh losses with CO2MPAS's constants; "
         "automatics (A, SA) and CVTs start through a torque converter (CO2MPAS's curve, sized by ALPHA's rule) "
         "with lock-up, manuals and automated manuals through the clutch; final drive = the axle ratio (0.98 "
-        "efficient with both axles driven); the wheel radius makes top gear turn the N/V ratio; upshifts from "
-        "1200 rpm, fuel cut-off in overrun down to 1200 rpm;\n"
+        "efficient with both axles driven); the wheel radius makes top gear turn the N/V ratio; upshifts, in "
+        "every gear, to no less than the top gear's engine speed at "
+     << fmt(hevsim::vehicle::top_gear_min_speed_kmh, 1) << " km/h (and at least "
+     << fmt(hevsim::vehicle::alpha_upshift_min_rpm, 0)
+     << " rpm), so that the schedule follows the N/V ratio; fuel cut-off in overrun down to 1200 rpm;\n"
         "- the FTP-75 as tested: a cold start with a thermal warm-up (engine heat capacity per litre, extra "
         "friction falling as it warms, cooling in the soak), bags weighted 0.43 / 0.57 "
         "(`hevsim::vehicle::run_ftp75`); the HWFET warm.\n\n"

@@ -314,6 +314,34 @@ TEST_CASE("best_efficiency_ratio puts the engine on its line through the belt ra
   CHECK(cvt.input_speed(c.ratio, 20.0) == doctest::Approx(200.0).epsilon(1e-12));
 }
 
+TEST_CASE("best_efficiency_ratio with a driving floor holds the engine at the floor, never below it") {
+  const auto e = hand_engine();
+  const best_efficiency_ratio free_line(e);
+  const best_efficiency_ratio floored(e, 250.0);  // rad/s: above the line's 200 rad/s at 4 kW
+  const pushbelt_cvt cvt = justy();
+  CHECK(floored.min_driving_speed() == 250.0);
+  // 4 kW: the line wants 200 rad/s (above); the floor lifts it to 250. Wheel 20 rad/s:
+  // 250/113.664 = 2.19946, inside [0.46, 2.6], and the input is at least 250 exactly.
+  const auto c = floored.select(cvt, 20.0, 4000.0);
+  CHECK(c.ratio == doctest::Approx(250.0 / 113.664).epsilon(1e-12));
+  CHECK(cvt.input_speed(c.ratio, 20.0) >= 250.0);
+  CHECK_FALSE(c.limited);
+  // At 24 kW the line's 300 rad/s is above the floor: nothing changes.
+  CHECK(floored.select(cvt, 40.0, 24000.0).ratio == free_line.select(cvt, 40.0, 24000.0).ratio);
+  // Braking or coasting (no positive demand) the engine goes to idle as before.
+  CHECK(floored.select(cvt, 20.0, 0.0).ratio == free_line.select(cvt, 20.0, 0.0).ratio);
+  // Round-off never leaves the input below the floor, over many wheel speeds.
+  for (int k = 1; k <= 400; ++k) {
+    const double wheel = 10.0 + 0.0731 * k;
+    CAPTURE(wheel);
+    const auto ck = floored.select(cvt, wheel, 1000.0);
+    if (!ck.limited) CHECK(cvt.input_speed(ck.ratio, wheel) >= 250.0);
+  }
+  CHECK_THROWS_WITH_AS((void)best_efficiency_ratio(e, -1.0),
+                       doctest::Contains("best_efficiency_ratio: min_driving_speed_rad_s must be finite and >= 0, is -1"),
+                       hevsim::data_error);
+}
+
 TEST_CASE("best_efficiency_ratio clamps the ratio to the belt's range and says so") {
   const auto e = hand_engine();
   const best_efficiency_ratio line(e);

@@ -75,6 +75,27 @@ TEST_CASE("builder: a conventional car gets the rated power and a generic 6-spee
   CHECK(top_speed_mps(car.body(), 120000.0 * 0.94) > 150.0 / 3.6);
   CHECK(car.shaft_part<0>().gearbox.input_speed(6, 100.0 / 3.6 / 0.3) == doctest::Approx(2000.0 * units::rpm));
   CHECK(mentions(b, "overdrive top gear"));
+  // Its schedule takes top gear from 72.2 km/h: the top gear's engine speed
+  // there, 2000 rpm × 72.2 / 100 = 1444 rpm, is the least speed after an
+  // upshift (above ALPHA's 1200 rpm floor); downshifts stay at 1100 rpm.
+  CHECK(box.shift.up_rpm == doctest::Approx(1444.0));
+  CHECK(box.shift.down_rpm == 1100.0);
+  CHECK(mentions(b, "top gear from 72.2 km/h"));
+}
+
+TEST_CASE("builder: a conventional car geared tall keeps ALPHA's 1200 rpm as its least upshift speed") {
+  // Final drive 2.0 and the generic automatic's top gear 0.69: at 72.2 km/h the
+  // wheel turns 20.056 / 0.3 = 66.85 rad/s, the engine 66.85 × 2.0 × 0.69 =
+  // 92.25 rad/s = 881 rpm, below the floor.
+  const auto s = spec_of(with_base(R"("id": "t", "architecture": "conventional",
+      "engine": {"type": "spark_ignition", "rated_power_kW": 120}, "final_drive": {"ratio": 2.0})")
+                             .c_str());
+  const built_vehicle b = build_vehicle(s, data_dir);
+  REQUIRE(std::holds_alternative<conventional_car<6>>(b.powertrain));
+  const auto& box = std::get<conventional_car<6>>(b.powertrain).shaft_part<0>();
+  CHECK(box.gearbox.input_speed(6, 72.2 / 3.6 / 0.3) == doctest::Approx(881.0 * units::rpm).epsilon(1e-3));
+  CHECK(box.shift.up_rpm == 1200.0);
+  CHECK(box.shift.down_rpm == 1100.0);
 }
 
 TEST_CASE("builder: an engine vehicle slower than 150 km/h has top gear geared for its top speed") {
@@ -307,6 +328,16 @@ TEST_CASE("builder: a CVT car spans its given ratios behind a converter, on the 
   CHECK(car.shaft_part<1>().converter.k_stall_rpm_per_sqrt_Nm * std::sqrt(t_max) == doctest::Approx(3030.0));
   CHECK(car.shaft_part<1>().lockup_min_speed_mps == doctest::Approx(20.0 / 3.6));
   CHECK(mentions(b, "best-efficiency line"));
+  // Driving, the ratio never puts the engine below the converter's lock-up
+  // speed (1000 rpm), so that the converter can close from 20 km/h.
+  CHECK(car.shaft_part<1>().lockup_min_rpm == 1000.0);
+  CHECK(car.shaft_part<0>().policy.min_driving_speed() == doctest::Approx(1000.0 * units::rpm));
+  // 20 km/h at 1 kW: the line alone would idle along at 800–850 rpm; the floor holds 1000 rpm.
+  const double wheel = 20.0 / 3.6 / 0.3;
+  const auto c = car.shaft_part<0>().policy.select(car.shaft_part<0>().cvt, wheel, 1000.0);
+  CHECK(car.shaft_part<0>().cvt.input_speed(c.ratio, wheel) >= 1000.0 * units::rpm);
+  CHECK(car.shaft_part<0>().cvt.input_speed(c.ratio, wheel) == doctest::Approx(1000.0 * units::rpm));
+  CHECK(mentions(b, "never below 1000 rpm (the lock-up speed) when driving"));
   // A CVT file must give two ratios, the first larger.
   CHECK_THROWS_WITH_AS(spec_of(with_base(R"("id": "v", "architecture": "conventional",
       "engine": {"type": "spark_ignition", "rated_power_kW": 110},

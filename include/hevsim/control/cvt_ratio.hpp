@@ -11,6 +11,7 @@
 #include <limits>
 
 #include <hevsim/components/cvt.hpp>
+#include <hevsim/core/error.hpp>
 #include <hevsim/core/table.hpp>
 #include <hevsim/core/units.hpp>
 
@@ -152,12 +153,22 @@ class best_torque_curve {
 
 /// CVT ratio policy: the ratio that puts the engine on its best-efficiency
 /// line for the demanded crankshaft power, within the CVT's ratio range (a
-/// limit that binds is reported).
+/// limit that binds is reported). When driving, the engine is held at no
+/// less than `min_driving_speed_rad_s`: behind a torque converter that is
+/// the speed from which the converter locks up, as a CVT calibration keeps
+/// the engine where the converter can stay closed instead of slipping at
+/// the line's lowest speeds (0, the default, holds no floor).
 class best_efficiency_ratio {
  public:
   best_efficiency_ratio() = default;
+  /// @throws data_error if the floor is negative or not finite.
   template <class Engine>
-  explicit best_efficiency_ratio(const Engine& engine) : line_(engine) {}
+  explicit best_efficiency_ratio(const Engine& engine, double min_driving_speed_rad_s = 0.0)
+      : line_(engine), min_driving_(min_driving_speed_rad_s) {
+    if (!(min_driving_ >= 0.0) || !std::isfinite(min_driving_))
+      throw data_error(detail::concat("best_efficiency_ratio: min_driving_speed_rad_s must be finite and >= 0, is ",
+                                      min_driving_));
+  }
 
   struct choice {
     double ratio;
@@ -167,15 +178,21 @@ class best_efficiency_ratio {
   template <class CVT>
   [[nodiscard]] choice select(const CVT& cvt, double wheel_speed, double power_W) const noexcept {
     const auto& p = cvt.parameters();
-    const double w_target = power_W > 0.0 ? line_.speed_for(power_W) : line_.idle_speed();
-    const double r = w_target / cvt.input_speed(1.0, wheel_speed);
+    const double w_target = power_W > 0.0 ? std::max(line_.speed_for(power_W), min_driving_) : line_.idle_speed();
+    double r = w_target / cvt.input_speed(1.0, wheel_speed);
+    // The floor is a threshold that the lock-up compares with >=: round-off
+    // in speed / ratio · ratio must not leave the engine an ulp or two below it.
+    if (power_W > 0.0 && min_driving_ > 0.0)
+      for (int k = 0; k < 8 && cvt.input_speed(r, wheel_speed) < min_driving_; ++k) r = std::nextafter(r, HUGE_VAL);
     const double rc = std::clamp(r, p.ratio_min, p.ratio_max);
     return {rc, rc != r};
   }
   [[nodiscard]] const best_efficiency_line& line() const noexcept { return line_; }
+  [[nodiscard]] double min_driving_speed() const noexcept { return min_driving_; }
 
  private:
   best_efficiency_line line_;
+  double min_driving_ = 0.0;  ///< rad/s
 };
 
 }  // namespace hevsim

@@ -166,11 +166,24 @@ inline constexpr double engine_cold_fmep_Pa = 1.0e5;
 /// 1000 to 1500). Taken a priori, not fitted (see docs/design.md for the
 /// sensitivity).
 inline constexpr double engine_fuel_cut_min_rpm = 1200.0;
-/// Lowest engine speed after an upshift in a built conventional car, rpm:
-/// EPA ALPHA's upshift_min_speed for its automatic (1200 rpm, data/
-/// transmissions/automatic_transmission_facts.json); current calibrations
-/// reach top gear at the N/V ratio's cruise speeds.
-inline constexpr double upshift_min_rpm = 1200.0;
+/// Road speed from which a built conventional car accepts its top gear,
+/// km/h: its shift schedule's lowest engine speed after an upshift is the
+/// top gear's engine speed at this road speed, in every gear, but not less
+/// than ALPHA's 1200 rpm (below it a tall-geared car would run under the
+/// converter's lock-up speed); downshifts stay at ALPHA's 1100 rpm. Shift
+/// schedules are placed by road speed (manufacturers' recommended upshifts into the top
+/// gear of five- and six-speed manuals are at 41 to 50 mph, 66 to 80 km/h),
+/// so a car geared short (a high N/V) turns its engine faster in town as
+/// well as on the highway. 72 km/h (44.9 mph) is EPA ALPHA's
+/// upshift_min_speed of 1200 rpm (data/transmissions/
+/// automatic_transmission_facts.json) at the mean N/V of the test car
+/// list's 525 gasoline cars, 26.7 rpm/mph: an input of the list, not its
+/// measured fuel economy. Physically 65 to 80 km/h.
+inline constexpr double top_gear_min_speed_kmh = 72.2;
+/// ALPHA's lowest engine speed after an upshift (the floor above) and its
+/// downshift speed, rpm.
+inline constexpr double alpha_upshift_min_rpm = 1200.0;
+inline constexpr double alpha_downshift_rpm = 1100.0;
 /// Whether a built automatic loads its engine with the stalled converter
 /// at rest. It does not: with ALPHA's converter sizing (peak torque
 /// absorbed at 3030 rpm) a stalled converter at idle takes 7 % of peak
@@ -181,6 +194,14 @@ inline constexpr bool converter_stalled_at_rest = false;
 /// Lowest speed at which a built CVT closes its converter's lock-up, km/h
 /// (assumed: CVT calibrations lock up from low speed, about 15 to 25 km/h).
 inline constexpr double cvt_lockup_min_kmh = 20.0;
+/// Lowest turbine speed at which a built CVT's converter locks up, rpm: the
+/// automatics' lock-up speed (parts::lockup_schedule). The CVT's ratio
+/// policy holds the engine at no less than this when driving, so that the
+/// converter can stay closed: the best-efficiency line alone sits at 800 to
+/// 850 rpm up to about 8 kW, where the open converter would slip through
+/// city driving (current CVTs hold about 1100 to 1300 rpm, locked from low
+/// speed). The floor is the model's own lock-up speed, not a new constant.
+inline constexpr double cvt_lockup_min_rpm = parts::lockup_schedule{}.min_rpm;
 /// Peak efficiency of a built hybrid's or EV's electric machines with their
 /// inverters, where the machine comes from a reference map (the 1997 Prius
 /// machines of data/ peak at 0.86 and 0.91, the UQM machines at 0.94):
@@ -671,8 +692,9 @@ inline power_split_car power_split_for(const vehicle_spec& s, const std::string&
 
 /// The CVT car for the spec: a drag_cvt spanning the driveline's [low,
 /// overdrive] ratios with losses `gl`, its ratio on the engine's
-/// best-efficiency line, behind the converter (lock-up above
-/// cvt_lockup_min_kmh and 1000 rpm).
+/// best-efficiency line but never below the lock-up speed when driving,
+/// behind the converter (lock-up above cvt_lockup_min_kmh and
+/// cvt_lockup_min_rpm).
 inline cvt_car cvt_car_for(const vehicle_spec& s, const map_engine<linear_interp>& engine, const driveline& dl,
                            const gearbox_loss_constants& gl, const torque_converter& converter,
                            const thermal_warm_up& warm, double acc_W, const vehicle_body& body) {
@@ -686,11 +708,12 @@ inline cvt_car cvt_car_for(const vehicle_spec& s, const map_engine<linear_interp
   cp.efficiency = gl.mesh_efficiency * dl.final_drive_efficiency;
   cp.spin_Nm = gl.spin_Nm;
   cp.spin_Nm_per_rpm = gl.spin_Nm_per_rpm;
-  parts::converter_coupling tc{converter, cvt_lockup_min_kmh * units::kmh, 1000.0,
+  parts::converter_coupling tc{converter, cvt_lockup_min_kmh * units::kmh, cvt_lockup_min_rpm,
                                converter_stalled_at_rest ? engine.idle_speed() : 0.0};
   using T = parts::cvt_transmission<best_efficiency_ratio, drag_cvt>;
   return cvt_car({s.id, body, 0.0}, parts::wheels{},
-                 parts::chain<T, parts::converter_coupling>(T{drag_cvt(cp), best_efficiency_ratio(engine)}, tc),
+                 parts::chain<T, parts::converter_coupling>(
+                     T{drag_cvt(cp), best_efficiency_ratio(engine, cvt_lockup_min_rpm * units::rpm)}, tc),
                  parts::engine_drive<map_engine<linear_interp>, thermal_warm_up>{
                      engine, acc_W, warm, engine_fuel_cut_min_rpm * units::rpm},
                  parts::no_bus{}, parts::no_control{});
@@ -740,6 +763,10 @@ inline double accessory_W_for(const vehicle_spec& s, std::vector<std::string>& n
       // CO2MPAS's constants for boxes without a converter are the ones it applies to CVTs.
       const gearbox_loss_constants gl = detail::gearbox_losses_for(s, t_max, automatic && !cvt);
       const map_engine<linear_interp> engine(e, {*e.idle_speed_rad_s});
+      // The schedule's engine speeds follow the gearing (top_gear_min_speed_kmh).
+      const double shift_up_rpm =
+          std::max(alpha_upshift_min_rpm, units::to_rpm(top_gear_min_speed_kmh * units::kmh / s.wheel_radius_m *
+                                                        dl.final_drive * dl.ratios.back()));
       if (cvt) {
         pt = detail::cvt_car_for(s, engine, dl, gl, *converter, warm, acc_W, body);
       } else {
@@ -749,7 +776,8 @@ inline double accessory_W_for(const vehicle_spec& s, std::vector<std::string>& n
               constexpr std::size_t N = decltype(n)::value;
               conventional_vehicle_params<hysteresis_shift, thermal_warm_up> pp{s.id, body, acc_W, {}, warm};
               pp.shift.overspeed_rpm = units::to_rpm(e.speed_rad_s[e.speed_rad_s.size() - 1]);
-              pp.shift.up_rpm = upshift_min_rpm;
+              pp.shift.up_rpm = shift_up_rpm;
+              pp.shift.down_rpm = alpha_downshift_rpm;
               return make_geared_conventional_vehicle(
                   pp, engine, detail::make_loss_gearbox<N>(dl.ratios, gl, dl.final_drive, dl.final_drive_efficiency),
                   converter, lockup, engine_fuel_cut_min_rpm * units::rpm, converter_stalled_at_rest);
@@ -775,10 +803,14 @@ inline double accessory_W_for(const vehicle_spec& s, std::vector<std::string>& n
                                "above ", detail::fmt(lockup.min_rpm), " rpm"));
       notes.push_back(concat("fuel cut-off in overrun down to ", detail::fmt(engine_fuel_cut_min_rpm), " rpm"));
       if (cvt)
-        notes.push_back("ratio: the engine on its best-efficiency line for the demanded power, within the CVT's range");
+        notes.push_back(concat("ratio: the engine on its best-efficiency line for the demanded power, never below ",
+                               detail::fmt(cvt_lockup_min_rpm),
+                               " rpm (the lock-up speed) when driving, within the CVT's range"));
       else
-        notes.push_back(concat("shift: hysteresis schedule (up ", detail::fmt(upshift_min_rpm),
-                               " rpm, down 1100 rpm), start-stop not modelled"));
+        notes.push_back(concat("shift: hysteresis schedule, top gear from ", detail::fmt(top_gear_min_speed_kmh),
+                               " km/h (up from ", detail::fmt(shift_up_rpm), " rpm, at least ",
+                               detail::fmt(alpha_upshift_min_rpm), "; down below ", detail::fmt(alpha_downshift_rpm),
+                               " rpm), start-stop not modelled"));
       if (converter && !converter_stalled_at_rest) notes.push_back("at rest the converter is decoupled (neutral idle)");
     } else if (s.arch == architecture::parallel_hybrid) {
       const engine_map_data e = detail::engine_for(s, data_dir, ref, notes);

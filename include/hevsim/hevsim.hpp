@@ -30,8 +30,10 @@
 #include <hevsim/components/map_motor.hpp>
 #include <hevsim/components/planetary.hpp>
 #include <hevsim/components/thesis_lookup.hpp>
+#include <hevsim/components/torque_envelope.hpp>
 
 #include <hevsim/control/cvt_ratio.hpp>
+#include <hevsim/control/dynamic_programming.hpp>
 #include <hevsim/control/load_following.hpp>
 #include <hevsim/control/shift.hpp>
 #include <hevsim/control/thermostat.hpp>

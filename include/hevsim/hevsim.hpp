@@ -34,6 +34,8 @@
 
 #include <hevsim/control/cvt_ratio.hpp>
 #include <hevsim/control/dynamic_programming.hpp>
+#include <hevsim/control/ecms.hpp>
+#include <hevsim/control/optimal_control.hpp>
 #include <hevsim/control/load_following.hpp>
 #include <hevsim/control/shift.hpp>
 #include <hevsim/control/thermostat.hpp>

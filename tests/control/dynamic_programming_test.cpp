@@ -135,3 +135,55 @@ TEST_CASE("dp: a grid, start or window that cannot be used is a data_error namin
   CHECK_THROWS_WITH_AS((void)dp::solve(h, dp::state_grid{0.5, 0.6, 11}, 0.55, {0.6, 0.5}),
                        doctest::Contains("terminal window"), data_error);
 }
+
+TEST_CASE("dp: the boundary line lets the optimum come within a grid spacing of the edge, as brute force does") {
+  // Moves of 0.01 on a grid of spacing 0.03, demand 1 then 3 kW, back to
+  // 0.60 exactly. By hand: the battery gives 1 kW first (engine off, SoC
+  // 0.59) and takes 1 kW back (engine 4 kW: 1 + 10 + 1.6 = 12.6); staying
+  // at 0.60 costs 3.6 + 9.4 = 13.0, the other splits 12.8 and 13.0. 0.59
+  // lies between 0.57 (from which 0.60 is out of reach) and 0.60, so plain
+  // interpolation calls it unreachable and keeps to 0.60; the lower edge
+  // of step 1 (0.58) makes it reachable.
+  toy_hybrid h{{1.0, 3.0}};
+  h.soc_lo = 0.54;
+  h.soc_hi = 0.66;
+  const dp::state_grid grid{0.54, 0.66, 5};
+  const dp::terminal_window end{0.60 - 1e-9, 0.60 + 1e-9};
+  const brute_force_result bf = brute_force(h, 60, 54, 66);
+  CHECK(bf.cost == doctest::Approx(12.6).epsilon(1e-12));
+
+  const dp::solution with_line = dp::solve(h, grid, 0.60, end);
+  REQUIRE(with_line.feasible);
+  CHECK(with_line.cost == doctest::Approx(bf.cost).epsilon(1e-12));
+  CHECK(with_line.controls == std::vector<std::size_t>{3, 1});
+
+  dp::solve_options plain;
+  plain.boundary_line = false;
+  const dp::solution without = dp::solve(h, grid, 0.60, end, plain);
+  REQUIRE(without.feasible);
+  CHECK(without.cost == doctest::Approx(13.0).epsilon(1e-12));
+  CHECK(without.controls == std::vector<std::size_t>{2, 2});
+}
+
+TEST_CASE("dp: the optimum does not depend on the number of threads") {
+  toy_hybrid h{{0.0, 3.0, 1.0, 4.0, 2.5, 0.5, 6.0, 1.0, 0.0, 3.5, 2.0, 1.5}};
+  h.soc_lo = 0.50;
+  h.soc_hi = 0.70;
+  const dp::state_grid grid{0.50, 0.70, 29};  // spacing 1/140: transitions land between points
+  const dp::terminal_window end{0.595, 0.605};
+  const dp::solution one = dp::solve(h, grid, 0.60, end);
+  REQUIRE(one.feasible);
+  for (std::size_t threads : {2, 3, 7}) {
+    dp::solve_options o;
+    o.threads = threads;
+    const dp::solution many = dp::solve(h, grid, 0.60, end, o);
+    CAPTURE(threads);
+    CHECK(many.feasible);
+    CHECK(many.controls == one.controls);
+    CHECK(many.cost == one.cost);
+  }
+  dp::solve_options none;
+  none.threads = 0;
+  CHECK_THROWS_WITH_AS((void)dp::solve(h, grid, 0.60, end, none), doctest::Contains("threads must be >= 1, is 0"),
+                       data_error);
+}

@@ -308,6 +308,13 @@ class composed<Wheels, chain<Shaft...>, Drive_, dc_bus<B, BusParts...>, Control,
     return copy;
   }
 
+  /// The same parts under another energy manager (an optimal plan, ECMS).
+  template <class Other>
+  [[nodiscard]] composed<Wheels, chain<Shaft...>, Drive_, bus_type, Other, Accel> with_control(Other c) const {
+    return composed<Wheels, chain<Shaft...>, Drive_, bus_type, Other, Accel>(p_, wheels_, chain_, drive_, bus_,
+                                                                             std::move(c));
+  }
+
   [[nodiscard]] const params& parameters() const noexcept { return p_; }
   [[nodiscard]] const vehicle_body& body() const noexcept { return p_.body; }
   [[nodiscard]] const Wheels& wheels() const noexcept { return wheels_; }

@@ -10,6 +10,7 @@
 //   validation_report --check     run everything, check every balance, write nothing
 #include "common/figures.hpp"
 #include "common/label_report.hpp"
+#include "common/optimal_report.hpp"
 #include "common/test_car_report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 #include "vehicles/saturn_transmissions.hpp"
@@ -196,6 +197,7 @@ int main(int argc, char** argv) {
       report::trace_dir() = figure_data;
       report::trace_cycles() = {"hwfet"};
     }
+    report::with_optimal() = true;
     std::vector<report::vehicle_report> all;
     const auto cycles = vehicles::thesis_cycles();
     for (const auto& spec : vehicles::thesis_conventional_vehicles()) all.push_back(vehicles::run_conventional(spec, cycles));
@@ -240,6 +242,7 @@ int main(int argc, char** argv) {
       md << "Runs, limits and balance:\n\n";
       report::print_limits(md, v);
     }
+    report::print_optimal_section(md, report::optimal_convergence_points(), "toyota_prius_1997_measured default");
     const nlohmann::json labels = report::label_section(md);
     const std::vector<report::test_car_prediction> test_cars = report::test_car_section(md);
     if (!figure_data.empty()) report::write_prediction_figure_data(figure_data + "/test_cars.csv", test_cars);

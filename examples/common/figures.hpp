@@ -331,6 +331,17 @@ inline const std::vector<figure>& figure_list() {
        "Prius (thesis configuration) on the HWFET: engine, motor and alternator speeds against time "
        "(thesis fig. 4.4.3). As in the thesis, engine and motor speeds follow the trace at 1000–1700 rpm "
        "while the alternator (sun) makes the large transients that keep the engine at its chosen speed."},
+      {"fig_16_1_prius_hwfet_soc.png",
+       "Prius with measured parts on the HWFET: state of charge under its rule (the engine on its "
+       "best-efficiency line), ECMS and the dynamic-programming optimum (section \"Optimal energy "
+       "management\"), each ending within 0.001 of its start. The rule keeps the pack within 0.555–0.595; "
+       "ECMS swings it within 0.56–0.60, and the optimum uses far more of it (0.53–0.615), charging while "
+       "the engine runs near its best and driving on the pack between; no thesis counterpart."},
+      {"fig_16_2_prius_hwfet_engine_ecms_dp.png",
+       "The same runs' engine operating points under ECMS and DP on the Prius map: both run the engine "
+       "only at the top of its best-efficiency line (1200–2500 rpm, 80–93 N·m, efficiency 0.37–0.38) and "
+       "stop it otherwise, where the rule also runs it at lighter loads (0.28–0.38, fig. 4.4.1b); the "
+       "points are the candidates' discrete powers on the line, and the two managers' mostly coincide."},
       {"fig_14_1_test_cars_predicted.png",
        "EPA test car list (model year 2022): fuel economy predicted from the spec columns against the "
        "measured, unadjusted dynamometer figure, FTP-75 and HWFET, every predicted configuration "

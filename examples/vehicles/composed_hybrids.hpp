@@ -17,6 +17,7 @@
 // torque × 2.0/1.5, the UQM PowerPhase 100 map as MG2 at its own rating,
 // the reduction putting MG2's top speed at 180 km/h, and the lock-up gear
 // putting the engine at 2000 rpm at 100 km/h.
+#include "common/optimal_report.hpp"
 #include "common/report.hpp"
 
 #include <hevsim/parts/p2_drive.hpp>
@@ -111,7 +112,9 @@ inline report::vehicle_report run_composed_hybrid(const std::string& id, const s
                               {"hwfet", "HWFET", std::nullopt, std::nullopt},
                               {"us06", "US06", std::nullopt, std::nullopt}}};
   const std::vector<drive_cycle> cycles{report::ftp_with_soak(), report::cycle("hwfet"), report::cycle("us06")};
-  report::run_hybrid_variant(out, make(), cycles, "default", 0.50, 0.70);
+  const auto pt = make();
+  report::run_hybrid_variant(out, pt, cycles, "default", 0.50, 0.70);
+  if (report::with_optimal()) report::run_optimal_variants(out, pt, "default", 0.50, 0.70);
   return out;
 }
 

@@ -80,7 +80,9 @@ inline report::vehicle_report run_mirai_2016() {
                               {"hwfet", "HWFET", std::nullopt, std::nullopt},
                               {"us06", "US06", std::nullopt, std::nullopt}}};
   const std::vector<drive_cycle> cycles{report::ftp_with_soak(), report::cycle("hwfet"), report::cycle("us06")};
-  report::run_hybrid_variant(out, make_mirai(), cycles, "default", 0.50, 0.75);
+  const auto pt = make_mirai();
+  report::run_hybrid_variant(out, pt, cycles, "default", 0.50, 0.75);
+  if (report::with_optimal()) report::run_optimal_variants(out, pt, "default", 0.50, 0.75);
   return out;
 }
 

@@ -17,6 +17,7 @@
 // target 0.6 (window 0.45–0.75), electric launch below 12.5 mph. MG1's file
 // carries an "electrical input power" table equal to its mechanical power
 // (no losses), so MG1 uses its efficiency table instead.
+#include "common/optimal_report.hpp"
 #include "common/report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 
@@ -86,6 +87,10 @@ inline report::vehicle_report run_prius_1997_measured() {
   const auto d = make_power_split_hybrid(power_split_hybrid_params<>{out.id, body, 700.0, common, control, {}}, engine,
                                          mg1, mg2, pack);
   report::run_hybrid_variant(out, d, prius_cycles(), "default", 0.50, 0.70);
+  if (report::with_optimal()) {
+    report::run_optimal_variants(out, d, "default", 0.50, 0.70);
+    report::optimal_convergence_points() = report::optimal_convergence(d, report::cycle("udds"), 0.50, 0.70);
+  }
   return out;
 }
 

@@ -12,6 +12,7 @@
 // Fuel economy is also SoC-corrected: two real runs (from 80 % and from
 // 58 % SoC) interpolated to ΔSoC = 0, and a zero-ΔSoC iteration.
 // EV runs (engine never on) give the electric consumption at the motor.
+#include "common/optimal_report.hpp"
 #include "common/report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 
@@ -54,10 +55,14 @@ inline report::vehicle_report run_futurecar_1997() {
   // engine-on threshold (58 %), so that one run ends charged, one depleted.
   report::run_hybrid_variant(out, thesis_car(tp, map_engine<nearest_cell>(engine_data, {idle}), motor, pack, gearbox),
                              cycles, "thesis", 0.80, 0.58);
-  report::run_hybrid_variant(out, make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, pack, gearbox),
-                             cycles, "default", 0.80, 0.58);
-  report::run_hybrid_variant(out, make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, hawker, gearbox),
-                             cycles, "default Hawker", 0.80, 0.58);
+  const auto d = make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, pack, gearbox);
+  const auto h = make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, hawker, gearbox);
+  report::run_hybrid_variant(out, d, cycles, "default", 0.80, 0.58);
+  report::run_hybrid_variant(out, h, cycles, "default Hawker", 0.80, 0.58);
+  if (report::with_optimal()) {
+    report::run_optimal_variants(out, d, "default", 0.80, 0.58);
+    report::run_optimal_variants(out, h, "default Hawker", 0.80, 0.58);
+  }
   return out;
 }
 

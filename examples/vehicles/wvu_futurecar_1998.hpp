@@ -13,6 +13,7 @@
 // capped at the motor's top speed), and default with 27 Hawker modules.
 // EV runs (engine never on) give the electric consumption the thesis
 // reports: motor electrical energy plus battery loss, per mile.
+#include "common/optimal_report.hpp"
 #include "common/report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 #include "vehicles/wvu_futurecar_1997.hpp"
@@ -71,6 +72,10 @@ inline report::vehicle_report run_futurecar_1998() {
   report::run_hybrid_variant(out, t, cycles, "thesis", 0.70, 0.85);
   report::run_hybrid_variant(out, d, cycles, "default", 0.70, 0.85);
   report::run_hybrid_variant(out, h, cycles, "default Hawker", 0.70, 0.85);
+  if (report::with_optimal()) {
+    report::run_optimal_variants(out, d, "default", 0.70, 0.85);
+    report::run_optimal_variants(out, h, "default Hawker", 0.70, 0.85);
+  }
   return out;
 }
 

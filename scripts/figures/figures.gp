@@ -131,6 +131,28 @@ plot prius using "time_s":(column("engine_rad_s") * 30 / pi) with lines lw 1.5 t
      "" using "time_s":(column("mg1_rad_s") * 30 / pi) with lines lw 1.5 title "alternator (MG1, sun)", \
      "" using "time_s":(column("speed_mps") / 0.44704) axes x1y2 with lines lw 1.5 lc rgb "black" dt 2 title "vehicle speed"
 
+# --- Optimal energy management: the measured Prius on the HWFET under its rule, ECMS and DP (figs 16.1, 16.2)
+unset y2label; unset y2tics; set ytics mirror
+set key top right Left reverse box opaque
+set output o("fig_16_1_prius_hwfet_soc.png")
+set title "Toyota Prius, measured parts, HWFET: state of charge under each manager"
+set xlabel "time (s)"; set ylabel "state of charge"
+mp = "toyota_prius_1997_measured_hwfet_default"
+plot d(mp.".csv") using "time_s":"battery.soc" with lines lw 1.5 title "rule (best-efficiency line)", \
+     d(mp."_ECMS.csv") using "time_s":"battery.soc" with lines lw 1.5 title "ECMS", \
+     d(mp."_DP.csv") using "time_s":"battery.soc" with lines lw 2 title "dynamic programming"
+has_min = 0
+yl = "engine torque (N·m)"
+grid = d("engine_prius_1p5.grid"); bound = d("engine_prius_1p5_wot.csv"); levels = engine_levels
+pts1 = d(mp."_ECMS.csv"); lab1 = "ECMS"
+x1col = "split.engine_rad_s"; y1col = "split.engine_Nm"; on1col = "split.fuel_W"
+pts2 = d(mp."_DP.csv"); lab2 = "dynamic programming"
+xcol = "split.engine_rad_s"; ycol = "split.engine_Nm"; oncol = "split.fuel_W"
+png = o("fig_16_2_prius_hwfet_engine_ecms_dp.png"); ttl = "Toyota Prius, measured parts, HWFET: engine operating points under ECMS and DP"
+load here."contour.gp"
+set datafile separator comma
+set ytics nomirror
+
 # --- EPA test car list: predicted against measured, and the errors by group (figs 14.1, 14.2)
 cars = d("test_cars.csv")
 unset y2label; unset y2tics

@@ -83,6 +83,14 @@ TEST_CASE("dp::power_levels: off, then powers evenly spaced up to max_W, at the 
   CHECK(p(1).power_W == 10000.0);
   CHECK(p(4).power_W == 40000.0);
   CHECK(p(4).speed_rad_s == 0.0);
+  CHECK_FALSE(p(4).couple);
+  const dp::power_levels<> both{40000.0, 4, {}, true};
+  CHECK(both.count() == 9);
+  CHECK(both(4).power_W == 40000.0);
+  CHECK_FALSE(both(4).couple);
+  CHECK(both(5).power_W == 10000.0);
+  CHECK(both(5).couple);
+  CHECK(both(8).power_W == 40000.0);
   CHECK_THROWS_WITH_AS((dp::power_levels<>{0.0, 4, {}}.validate()), doctest::Contains("max_W must be > 0, is 0"),
                        data_error);
   CHECK_THROWS_WITH_AS((dp::power_levels<>{1.0, 0, {}}.validate()), doctest::Contains("levels must be >= 1, is 0"),
@@ -160,4 +168,23 @@ TEST_CASE("dp::optimal_run: a tolerance, a pass count or a window no plan reache
   o.passes = 1;
   o.grid = {0.61, 0.75, 11};  // the start, 0.6, lies below the grid
   CHECK_THROWS_WITH_AS((void)dp::optimal_run(pt, cand, pc, o), doctest::Contains("is off the grid"), data_error);
+  o.grid = {0.45, 0.75, 31};
+  o.window = dp::terminal_window{0.9, 0.95};  // a UDDS cannot charge the pack by 0.3
+  CHECK_THROWS_WITH_AS((void)dp::optimal_run(pt, cand, pc, o), doctest::Contains("ends in [0.9"), data_error);
+}
+
+TEST_CASE("dp::optimal_run: a window given ends the run in it, and the passes stop once plan and replay agree") {
+  const auto pt = make_split_default(prius_measured_knobs());
+  const drive_cycle c = udds_cycle();
+  const prepared_cycle<> pc(c, pt.body());
+  const best_efficiency_line line(pt.drive().engine);
+  dp::optimal_options o;
+  o.grid = {0.45, 0.75, 31};
+  o.window = dp::terminal_window{0.61, 0.615};
+  const auto r = dp::optimal_run(pt, dp::power_levels<dp::line_speed>{line.max_power_W(), 10, {line}}, pc, o);
+  CHECK(r.run.final_soc >= 0.61 - 1e-9);
+  CHECK(r.run.final_soc <= 0.615 + 1e-9);
+  CHECK(r.passes >= 1);
+  CHECK(r.passes <= o.passes);
+  if (r.passes < o.passes) CHECK(std::abs(r.replay_cost_J - r.plan.cost) <= o.pass_tolerance * r.plan.cost);
 }

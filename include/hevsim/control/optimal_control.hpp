@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -46,24 +47,28 @@ struct line_speed {
 };
 
 /// Candidate commands: 0 is the engine off; u = 1 … levels the engine
-/// delivering u/levels of `max_W` at the speed `speed` gives. The drive
-/// holds a command it cannot meet at its full-load curve, as it does any
-/// manager's.
+/// delivering u/levels of `max_W` at the speed `speed` gives; with
+/// `coupled_too`, u = levels + 1 … 2·levels the same powers with the engine
+/// coupled to the wheels (a two-motor drive's lock-up clutch, where the
+/// drive can close it). The drive holds a command it cannot meet at its
+/// full-load curve, as it does any manager's.
 template <class Speed = drive_speed>
 struct power_levels {
   double max_W = 0.0;        ///< the highest level, W; > 0
   std::size_t levels = 49;   ///< powers above off; >= 1
   Speed speed{};
+  bool coupled_too = false;  ///< each power also coupled
 
   void validate() const {
     if (!(max_W > 0.0)) throw data_error(hevsim::detail::concat("dp::power_levels: max_W must be > 0, is ", max_W));
     if (levels < 1) throw data_error("dp::power_levels: levels must be >= 1, is 0");
   }
-  [[nodiscard]] std::size_t count() const noexcept { return levels + 1; }
+  [[nodiscard]] std::size_t count() const noexcept { return 1 + levels * (coupled_too ? 2 : 1); }
   [[nodiscard]] parts::source_command operator()(std::size_t u) const noexcept {
     if (u == 0) return {};
-    const double p = max_W * static_cast<double>(u) / static_cast<double>(levels);
-    return {engine_mode::deliver, p, speed(p)};
+    const std::size_t j = (u - 1) % levels + 1;
+    const double p = max_W * static_cast<double>(j) / static_cast<double>(levels);
+    return {engine_mode::deliver, p, speed(p), u > levels};
   }
 };
 
@@ -152,17 +157,22 @@ class powertrain_stages {
 struct optimal_options {
   state_grid grid{0.4, 0.8, 201};  ///< SoC grid (inside the pack's window)
   double soc_tolerance = 0.005;     ///< the final SoC within ± this of the initial
+  std::optional<terminal_window> window{};  ///< the final SoC's window instead (a run to compare with)
   double unserved_weight = 1e3;     ///< J of cost per J of trace not delivered
-  std::size_t passes = 2;           ///< solves, each from the previous plan's replayed states; >= 1
+  std::size_t passes = 4;           ///< at most this many solves, each from the previous replay's states; >= 1
+  double pass_tolerance = 0.002;    ///< stop once the replay's cost is within this fraction of the plan's
   solve_options solver{};
 };
 
 /// An optimal run: the replayed run, the last pass's solution (its cost is
-/// the fuel the model predicted, J), and the powertrain holding the plan.
+/// what the model predicted, J), the replay's cost counted the same way,
+/// the passes made, and the powertrain holding the plan.
 template <class Planned>
 struct optimal_result {
   run_result run;
   solution plan;
+  double replay_cost_J = 0.0;
+  std::size_t passes = 0;
   Planned powertrain;
 };
 
@@ -181,20 +191,28 @@ template <class PT, class Candidates, class Accel>
   planned_type planned = pt.with_control(planned_control<Candidates>{std::move(candidates), {}});
   std::vector<typename planned_type::state_type> ref = reference_states<planned_type>(pt, pc);
   const double x0 = pt.parameters().initial_soc;
+  const terminal_window end = o.window.value_or(terminal_window{x0 - o.soc_tolerance, x0 + o.soc_tolerance});
   solution best;
   planned_type replay = planned;
-  for (std::size_t pass = 0; pass < o.passes; ++pass) {
+  run_result r;
+  double replay_cost = 0.0;
+  std::size_t pass = 0;
+  while (pass < o.passes) {
     const powertrain_stages<planned_type, Accel> stages(planned, pc, std::move(ref), o.unserved_weight);
-    best = solve(stages, o.grid, x0, {x0 - o.soc_tolerance, x0 + o.soc_tolerance}, o.solver);
+    best = solve(stages, o.grid, x0, end, o.solver);
+    ++pass;
     if (!best.feasible)
       throw data_error(hevsim::detail::concat("dp::optimal_run: no plan for '", pt.vehicle_id(), "' on '",
-                                              pc.cycle().name, "' ends within ", o.soc_tolerance, " of SoC ", x0));
+                                              pc.cycle().name, "' from SoC ", x0, " ends in [", end.lo, ", ",
+                                              end.hi, "]"));
     replay = pt.with_control(planned_control<Candidates>{planned.controller().candidates, best.controls});
-    ref = reference_states<planned_type>(replay, pc);
+    r = simulate(replay, pc);
+    replay_cost = r.fuel_J + o.unserved_weight * r.counters.trace_missed.energy_J;
+    if (std::abs(replay_cost - best.cost) <= o.pass_tolerance * best.cost) break;
+    if (pass < o.passes) ref = reference_states<planned_type>(replay, pc);
   }
-  run_result r = simulate(replay, pc);
   r.variant = "default DP";
-  return optimal_result<planned_type>{std::move(r), std::move(best), std::move(replay)};
+  return optimal_result<planned_type>{std::move(r), std::move(best), replay_cost, pass, std::move(replay)};
 }
 
 }  // namespace hevsim::dp

@@ -197,25 +197,25 @@ int main(int argc, char** argv) {
       report::trace_dir() = figure_data;
       report::trace_cycles() = {"hwfet"};
     }
-    report::with_optimal() = true;
+    const report::optimal_extras optimal;
     std::vector<report::vehicle_report> all;
     const auto cycles = vehicles::thesis_cycles();
     for (const auto& spec : vehicles::thesis_conventional_vehicles()) all.push_back(vehicles::run_conventional(spec, cycles));
 
     const std::size_t n_conventional = all.size();
-    all.push_back(vehicles::run_futurecar_1997());
+    all.push_back(vehicles::run_futurecar_1997(optimal));
     all.push_back(vehicles::run_futurecar_1997_ev());
-    all.push_back(vehicles::run_futurecar_1998());
+    all.push_back(vehicles::run_futurecar_1998(optimal));
     all.push_back(vehicles::run_futurecar_1998_ev());
     const std::size_t n_prius = all.size();
     all.push_back(vehicles::run_prius_1997());
-    all.push_back(vehicles::run_prius_1997_measured());
+    all.push_back(vehicles::run_prius_1997_measured(optimal));
     const std::size_t n_hybrid_end = all.size();
     all.push_back(vehicles::run_saturn_transmissions());
     const std::size_t n_composed = all.size();
-    all.push_back(vehicles::run_p2_hybrid());
-    all.push_back(vehicles::run_two_motor_hybrid());
-    all.push_back(vehicles::run_mirai_2016());
+    all.push_back(vehicles::run_p2_hybrid(optimal));
+    all.push_back(vehicles::run_two_motor_hybrid(optimal));
+    all.push_back(vehicles::run_mirai_2016(optimal));
 
     std::ostringstream md;
     md << preamble;

@@ -12,6 +12,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "report.hpp"
@@ -60,13 +61,6 @@ inline std::vector<optimal_comparison>& optimal_rows() {
   return rows;
 }
 
-/// Whether the vehicles' run functions add the optimal variants (the
-/// validation report sets it; the single-vehicle examples leave it off).
-inline bool& with_optimal() {
-  static bool on = false;
-  return on;
-}
-
 /// The cycles of the comparison.
 inline std::vector<hevsim::drive_cycle> optimal_cycles() {
   return {ftp_with_soak(), cycle("hwfet"), cycle("us06")};
@@ -74,20 +68,22 @@ inline std::vector<hevsim::drive_cycle> optimal_cycles() {
 
 namespace detail_optimal {
 /// Calls f(engine, on_line) for the first engine among the drive and the bus
-/// sources (on_line: the command sets its speed, so the candidates take the
-/// best-efficiency line's), or f(stack) for a fuel-cell stack.
+/// sources (on_line, a std::bool_constant: the command sets its speed, so the
+/// candidates take the best-efficiency line's), or f(stack, false) for a
+/// fuel-cell stack. Known at compile time, so that only one candidate type
+/// (and one set of DP and ECMS instantiations) is compiled per vehicle.
 template <class PT, class F>
 void with_source(const PT& pt, F&& f) {
   const auto& d = pt.drive();
   if constexpr (requires { d.engine; }) {
-    f(d.engine, requires { d.planetary; } || requires { d.lockup_ratio; });
+    f(d.engine, std::bool_constant<requires { d.planetary; } || requires { d.lockup_ratio; }>{});
   } else {
     bool found = false;
     boost::hana::for_each(pt.bus().parts, [&](const auto& p) {
       if constexpr (requires { p.engine; }) {
-        if (!found) f(p.engine, true), found = true;
+        if (!found) f(p.engine, std::true_type{}), found = true;
       } else if constexpr (requires { p.max_net_W(); }) {
-        if (!found) f(p, false), found = true;
+        if (!found) f(p, std::false_type{}), found = true;
       }
     });
   }
@@ -100,13 +96,15 @@ void with_source(const PT& pt, F&& f) {
 template <class PT, class F>
 void with_candidates(const PT& pt, std::size_t levels, F&& f) {
   constexpr bool lockup = requires { pt.drive().lockup_ratio; };
-  detail_optimal::with_source(pt, [&](const auto& source, bool on_line) {
+  detail_optimal::with_source(pt, [&](const auto& source, auto on_line) {
     if constexpr (requires { source.max_net_W(); }) {
       f(hevsim::dp::power_levels<>{source.max_net_W(), levels, {}, false});
     } else {
       const hevsim::best_efficiency_line line(source);
-      if (on_line) f(hevsim::dp::power_levels<hevsim::dp::line_speed>{line.max_power_W(), levels, {line}, lockup});
-      else f(hevsim::dp::power_levels<>{line.max_power_W(), levels, {}, false});
+      if constexpr (decltype(on_line)::value)
+        f(hevsim::dp::power_levels<hevsim::dp::line_speed>{line.max_power_W(), levels, {line}, lockup});
+      else
+        f(hevsim::dp::power_levels<>{line.max_power_W(), levels, {}, false});
     }
   });
 }
@@ -136,8 +134,7 @@ void run_optimal_variants(vehicle_report& out, const PT& pt, const std::string& 
       row.cycle = c.name;
       const auto lin = hevsim::linear_soc_correction(
           [&](double soc) { return hevsim::simulate(pt.with_initial_soc(soc), pc); }, soc_a, soc_b);
-      row.slope_J_per_m = (lin.b.fuel_J / lin.b.distance_m - lin.a.fuel_J / lin.a.distance_m) /
-                          (lin.b.delta_soc() - lin.a.delta_soc());
+      row.slope_J_per_m = lin.slope_J_per_m;
       row.rule_J_per_m = lin.fuel_J_per_m;
       row.missed_rule_kJ = lin.a.counters.trace_missed.energy_J / 1e3;
       auto at_zero = [&](const hevsim::run_result& r) {
@@ -221,8 +218,7 @@ std::vector<convergence_point> optimal_convergence(const PT& pt, const hevsim::d
   const hevsim::prepared_cycle<typename PT::acceleration> pc(c, pt.body());
   const auto lin = hevsim::linear_soc_correction(
       [&](double soc) { return hevsim::simulate(pt.with_initial_soc(soc), pc); }, soc_a, soc_b);
-  const double slope = (lin.b.fuel_J / lin.b.distance_m - lin.a.fuel_J / lin.a.distance_m) /
-                       (lin.b.delta_soc() - lin.a.delta_soc());
+  const double slope = lin.slope_J_per_m;
   std::vector<convergence_point> out;
   for (std::size_t levels : {24, 49, 99})
     for (std::size_t points : {51, 101, 201, 401}) {
@@ -240,6 +236,20 @@ inline std::vector<convergence_point>& optimal_convergence_points() {
   static std::vector<convergence_point> points;
   return points;
 }
+
+/// The validation report's extras for the hybrids' run functions (see
+/// `report::no_extras`): the optimal variants, and the convergence study
+/// on the UDDS.
+struct optimal_extras {
+  template <class PT>
+  void operator()(vehicle_report& out, const PT& pt, const std::string& variant, double soc_a, double soc_b) const {
+    run_optimal_variants(out, pt, variant, soc_a, soc_b);
+  }
+  template <class PT>
+  void convergence(const PT& pt, double soc_a, double soc_b) const {
+    optimal_convergence_points() = optimal_convergence(pt, cycle("udds"), soc_a, soc_b);
+  }
+};
 
 /// The section: every row, the gaps to the optimum, and where DP ≤ ECMS ≤
 /// rule does not hold.

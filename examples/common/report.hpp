@@ -91,6 +91,20 @@ struct vehicle_report {
   }
 };
 
+/// What a hybrid's run function adds after its rule-based variants: the
+/// single-vehicle examples add nothing; the validation report passes its
+/// optimal-control comparison (optimal_report.hpp's `optimal_extras`), so
+/// that only the report compiles the DP and ECMS runs.
+struct no_extras {
+  /// The extra variants of hybrid `pt`, named after `variant`, whose rule-based
+  /// runs started at SoC `soc_a` and `soc_b`.
+  template <class PT>
+  void operator()(vehicle_report&, const PT&, const std::string&, double, double) const noexcept {}
+  /// The grid-convergence study on one hybrid (the report does it once).
+  template <class PT>
+  void convergence(const PT&, double, double) const noexcept {}
+};
+
 /// Which variants a table shows, and which two get error columns.
 struct table_columns {
   std::vector<std::pair<std::string, std::string>> columns{{"hevsim thesis", "thesis"}, {"hevsim default", "default"}};

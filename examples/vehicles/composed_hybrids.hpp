@@ -17,7 +17,6 @@
 // torque × 2.0/1.5, the UQM PowerPhase 100 map as MG2 at its own rating,
 // the reduction putting MG2's top speed at 180 km/h, and the lock-up gear
 // putting the engine at 2000 rpm at 100 km/h.
-#include "common/optimal_report.hpp"
 #include "common/report.hpp"
 
 #include <hevsim/parts/p2_drive.hpp>
@@ -106,7 +105,10 @@ inline const report::table_columns composed_columns{
     "default",
     "default corrected"};
 
-inline report::vehicle_report run_composed_hybrid(const std::string& id, const std::string& title, auto make) {
+/// `extras`: what the caller adds after the rule-based variants (report::no_extras).
+template <class Extras>
+report::vehicle_report run_composed_hybrid(const std::string& id, const std::string& title, auto make,
+                                           const Extras& extras) {
   report::vehicle_report out{id, title, "mpge",
                              {{"ftp75", "FUDS (FTP + soak)", std::nullopt, std::nullopt},
                               {"hwfet", "HWFET", std::nullopt, std::nullopt},
@@ -114,18 +116,20 @@ inline report::vehicle_report run_composed_hybrid(const std::string& id, const s
   const std::vector<drive_cycle> cycles{report::ftp_with_soak(), report::cycle("hwfet"), report::cycle("us06")};
   const auto pt = make();
   report::run_hybrid_variant(out, pt, cycles, "default", 0.50, 0.70);
-  if (report::with_optimal()) report::run_optimal_variants(out, pt, "default", 0.50, 0.70);
+  extras(out, pt, "default", 0.50, 0.70);
   return out;
 }
 
-inline report::vehicle_report run_p2_hybrid() {
+template <class Extras = report::no_extras>
+report::vehicle_report run_p2_hybrid(const Extras& extras = {}) {
   return run_composed_hybrid("p2_hybrid_example", "P2 parallel hybrid, 6-speed automatic (composed from parts)",
-                             make_p2_hybrid);
+                             make_p2_hybrid, extras);
 }
-inline report::vehicle_report run_two_motor_hybrid() {
+template <class Extras = report::no_extras>
+report::vehicle_report run_two_motor_hybrid(const Extras& extras = {}) {
   return run_composed_hybrid("two_motor_hybrid_example",
                              "Two-motor series-parallel hybrid with lock-up clutch (composed from parts)",
-                             make_two_motor_hybrid);
+                             make_two_motor_hybrid, extras);
 }
 
 }  // namespace vehicles

@@ -17,7 +17,6 @@
 // target 0.6 (window 0.45–0.75), electric launch below 12.5 mph. MG1's file
 // carries an "electrical input power" table equal to its mechanical power
 // (no losses), so MG1 uses its efficiency table instead.
-#include "common/optimal_report.hpp"
 #include "common/report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 
@@ -58,7 +57,9 @@ inline report::vehicle_report run_prius_1997() {
   return out;
 }
 
-inline report::vehicle_report run_prius_1997_measured() {
+/// `extras`: what the caller adds after the rule-based variants (report::no_extras).
+template <class Extras = report::no_extras>
+report::vehicle_report run_prius_1997_measured(const Extras& extras = {}) {
   report::vehicle_report out{"toyota_prius_1997_measured", "1997 Toyota Prius (Japan), measured parts", "mpge",
                              prius_rows()};
   const engine_map_data engine_data = io::load_engine_map(report::data("maps/advisor_fc_prius_jpn_1p5.json"));
@@ -87,10 +88,8 @@ inline report::vehicle_report run_prius_1997_measured() {
   const auto d = make_power_split_hybrid(power_split_hybrid_params<>{out.id, body, 700.0, common, control, {}}, engine,
                                          mg1, mg2, pack);
   report::run_hybrid_variant(out, d, prius_cycles(), "default", 0.50, 0.70);
-  if (report::with_optimal()) {
-    report::run_optimal_variants(out, d, "default", 0.50, 0.70);
-    report::optimal_convergence_points() = report::optimal_convergence(d, report::cycle("udds"), 0.50, 0.70);
-  }
+  extras(out, d, "default", 0.50, 0.70);
+  extras.convergence(d, 0.50, 0.70);
   return out;
 }
 

@@ -12,7 +12,6 @@
 // Fuel economy is also SoC-corrected: two real runs (from 80 % and from
 // 58 % SoC) interpolated to ΔSoC = 0, and a zero-ΔSoC iteration.
 // EV runs (engine never on) give the electric consumption at the motor.
-#include "common/optimal_report.hpp"
 #include "common/report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 
@@ -23,7 +22,9 @@ using namespace hevsim;
 template <class Engine, class B, class Shift, class Controller, class Rules>
 using futurecar97 = series<Engine, B, manual_gearbox_5, Shift, Controller, Rules>;
 
-inline report::vehicle_report run_futurecar_1997() {
+/// `extras`: what the caller adds after the rule-based variants (report::no_extras).
+template <class Extras = report::no_extras>
+report::vehicle_report run_futurecar_1997(const Extras& extras = {}) {
   using report::published;
   report::vehicle_report out{"wvu_futurecar_1997", "1997 WVU FutureCar (series hybrid)", "mpge",
                              {{"ftp75", "FUDS (FTP + soak)", 52.6, 52.0},
@@ -59,10 +60,8 @@ inline report::vehicle_report run_futurecar_1997() {
   const auto h = make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, hawker, gearbox);
   report::run_hybrid_variant(out, d, cycles, "default", 0.80, 0.58);
   report::run_hybrid_variant(out, h, cycles, "default Hawker", 0.80, 0.58);
-  if (report::with_optimal()) {
-    report::run_optimal_variants(out, d, "default", 0.80, 0.58);
-    report::run_optimal_variants(out, h, "default Hawker", 0.80, 0.58);
-  }
+  extras(out, d, "default", 0.80, 0.58);
+  extras(out, h, "default Hawker", 0.80, 0.58);
   return out;
 }
 

@@ -13,7 +13,6 @@
 // capped at the motor's top speed), and default with 27 Hawker modules.
 // EV runs (engine never on) give the electric consumption the thesis
 // reports: motor electrical energy plus battery loss, per mile.
-#include "common/optimal_report.hpp"
 #include "common/report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 #include "vehicles/wvu_futurecar_1997.hpp"
@@ -49,7 +48,9 @@ inline futurecar98_parts futurecar98() {
           gears};
 }
 
-inline report::vehicle_report run_futurecar_1998() {
+/// `extras`: what the caller adds after the rule-based variants (report::no_extras).
+template <class Extras = report::no_extras>
+report::vehicle_report run_futurecar_1998(const Extras& extras = {}) {
   report::vehicle_report out{"wvu_futurecar_1998", "1998 WVU FutureCar (parallel hybrid)", "mpge",
                              {{"ftp75", "FUDS (FTP + soak)", std::nullopt, 49.0},
                               {"hwfet", "HWFET", std::nullopt, 55.5},
@@ -72,10 +73,8 @@ inline report::vehicle_report run_futurecar_1998() {
   report::run_hybrid_variant(out, t, cycles, "thesis", 0.70, 0.85);
   report::run_hybrid_variant(out, d, cycles, "default", 0.70, 0.85);
   report::run_hybrid_variant(out, h, cycles, "default Hawker", 0.70, 0.85);
-  if (report::with_optimal()) {
-    report::run_optimal_variants(out, d, "default", 0.70, 0.85);
-    report::run_optimal_variants(out, h, "default Hawker", 0.70, 0.85);
-  }
+  extras(out, d, "default", 0.70, 0.85);
+  extras(out, h, "default Hawker", 0.70, 0.85);
   return out;
 }
 

@@ -53,6 +53,8 @@ struct ecms_control {
 
   Planned model;
   equivalence factor{};
+  /// W of cost per W of trace not delivered (as optimal_options').
+  double unserved_weight = 1e3;
 
   void validate() const { factor.validate(); }
 
@@ -69,19 +71,26 @@ struct ecms_control {
     for (std::size_t u = 0; u < candidates.count(); ++u) {
       typename Planned::state_type trial = s.shadow;
       trial.control.pick = u;
-      const auto out = model.step(trial, ctx.cycle, ctx.k, ctx.road);
-      if (out.events.soc_limited) continue;
-      // stored.battery is the power into chemical storage: drawn = −stored.
-      const double cost = out.flows.sources.fuel - eq * out.flows.stored.battery +
-                          unserved_weight * out.flows.sources.unserved;
+      const double cost = trial_cost(trial, ctx, eq);
       if (cost < best_cost) best = u, best_cost = cost, best_state = trial;
     }
     s.shadow = best_state;
     return ctx.key ? candidates(best) : parts::source_command{};
   }
 
-  /// W of cost per W of trace not delivered (as optimal_options').
-  double unserved_weight = 1e3;
+ private:
+  /// One candidate's step from the shadow (`trial` holds the candidate and
+  /// leaves with the state after it): its cost, +∞ if it would leave the
+  /// pack's window. Out of line: simulate() flattens its step loop, which
+  /// would otherwise inline the model's whole step into every vehicle's
+  /// ECMS run a second time (compile time, not speed).
+  [[gnu::noinline]] double trial_cost(typename Planned::state_type& trial, const parts::step_context& ctx,
+                                      double eq) const noexcept {
+    const auto out = model.step(trial, ctx.cycle, ctx.k, ctx.road);
+    if (out.events.soc_limited) return std::numeric_limits<double>::infinity();
+    // stored.battery is the power into chemical storage: drawn = −stored.
+    return out.flows.sources.fuel - eq * out.flows.stored.battery + unserved_weight * out.flows.sources.unserved;
+  }
 };
 
 /// A powertrain's parts under ECMS with `candidates` and `factor`.

@@ -24,6 +24,7 @@ struct linear_soc_result {
   double mpge = 0.0;           ///< fuel economy at ΔSoC = 0
   bool interpolated = false;   ///< ΔSoC = 0 lies between the runs (else extrapolated)
   bool valid = false;          ///< the two runs differ in ΔSoC
+  double slope_J_per_m = 0.0;  ///< d(fuel_J/distance_m)/dΔSoC: the line's slope, to correct other runs
 };
 
 /// Runs `run(initial_soc)` at `soc_a` and `soc_b` and interpolates the fuel
@@ -37,6 +38,7 @@ template <class Run>
   const double ya = r.a.fuel_J / r.a.distance_m, yb = r.b.fuel_J / r.b.distance_m;
   r.valid = std::abs(xa - xb) > 1e-9;
   if (!r.valid) return r;
+  r.slope_J_per_m = (yb - ya) / (xb - xa);
   r.fuel_J_per_m = ya - xa * (yb - ya) / (xb - xa);
   r.interpolated = (xa <= 0.0 && xb >= 0.0) || (xb <= 0.0 && xa >= 0.0);
   const auto& u = r.a.conventions;

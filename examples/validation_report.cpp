@@ -20,6 +20,7 @@
 #include "vehicles/wvu_futurecar_1997.hpp"
 #include "vehicles/wvu_futurecar_1998.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -219,7 +220,9 @@ int main(int argc, char** argv) {
 
     std::ostringstream md;
     md << preamble;
-    summary(md, all);
+    std::ostringstream headline;  // also the terminal's short summary
+    summary(headline, all);
+    md << headline.str();
     figures::print_cycle_statistics(md);
     for (std::size_t k = 0; k < all.size(); ++k) {
       const auto& v = all[k];
@@ -242,27 +245,43 @@ int main(int argc, char** argv) {
       md << "Runs, limits and balance:\n\n";
       report::print_limits(md, v);
     }
-    report::print_optimal_section(md, report::optimal_convergence_points(), "toyota_prius_1997_measured default");
+    const std::vector<report::vehicle_report> built = report::run_built_hybrids(report::built_hybrid_files());
+    report::print_optimal_section(md, report::optimal_convergence_points(), "toyota_prius_1997_measured default",
+                                  built);
     const nlohmann::json labels = report::label_section(md);
     const std::vector<report::test_car_prediction> test_cars = report::test_car_section(md);
     if (!figure_data.empty()) report::write_prediction_figure_data(figure_data + "/test_cars.csv", test_cars);
     figures::print_figures(md);
-    std::cout << md.str();
+    const std::string text = md.str();
 
     bool ok = true;
     nlohmann::json records = nlohmann::json::array();
-    for (const auto& v : all) {
+    auto file = [&](const report::vehicle_report& v) {
       ok = report::check(v, std::cerr) && ok;
       report::append_json(records, v);
-    }
+    };
+    for (const auto& v : all) file(v);
+    for (const auto& v : built) file(v);  // after the rest, so that earlier records keep their places
     if (!check_only) {
-      std::ofstream(out_dir + "/validation.md") << md.str();
+      std::ofstream(out_dir + "/validation.md") << text;
       std::ofstream(out_dir + "/results.json") << records.dump(1) << "\n";
       std::ofstream(out_dir + "/labels.json") << labels.dump(1) << "\n";
       std::ofstream predicted(out_dir + "/test_cars_predicted.csv");
       report::write_predictions(predicted, test_cars);
       std::cerr << "wrote " << out_dir << "/validation.md, results.json, labels.json and test_cars_predicted.csv\n";
     }
+    // The terminal gets what was run and the headline table; the full text is in the file.
+    std::size_t runs = 0;
+    for (const auto& v : all) runs += v.runs.size();
+    for (const auto& v : built) runs += v.runs.size();
+    std::cout << "hevsim validation report: " << all.size() << " vehicle tables, " << built.size()
+              << " hybrids built from spec sheets, " << test_cars.size()
+              << " EPA test cars; " << runs << " runs, every run's balance check "
+              << (ok ? "passed" : "FAILED (see above)") << ".\n\n"
+              << headline.str();
+    if (!check_only)
+      std::cout << "The full report (" << std::count(text.begin(), text.end(), '\n') << " lines): " << out_dir
+                << "/validation.md; run records: " << out_dir << "/results.json (" << records.size() << ")\n";
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

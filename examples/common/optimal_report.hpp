@@ -13,8 +13,10 @@
 #include <ostream>
 #include <string>
 #include <type_traits>
+#include <variant>
 #include <vector>
 
+#include "label_report.hpp"
 #include "report.hpp"
 
 namespace report {
@@ -251,12 +253,58 @@ struct optimal_extras {
   }
 };
 
+/// The builder's hybrids: every file of data/vehicles/ that is a power split
+/// or a parallel hybrid, in name order.
+inline std::vector<std::string> built_hybrid_files() {
+  using hevsim::vehicle::architecture;
+  std::vector<std::string> out;
+  for (const auto& f : vehicle_files(data("vehicles"))) {
+    const auto arch = hevsim::io::load_vehicle(f).arch;
+    if (arch == architecture::power_split || arch == architecture::parallel_hybrid) out.push_back(f);
+  }
+  return out;
+}
+
+/// Each hybrid of `files` built from its spec sheet: under the builder's own
+/// manager (variants `default` and `default corrected`, from the builder's
+/// two starting SoCs), under ECMS and under DP (a comparison row each).
+/// Compiled for the two types those files build, the power split and the
+/// parallel hybrid with the generic six-speed automatic (every gear count is
+/// a type of its own, and each would compile the DP and ECMS again).
+/// @throws hevsim::data_error naming the file for any other type.
+inline std::vector<vehicle_report> run_built_hybrids(const std::vector<std::string>& files) {
+  std::vector<vehicle_report> out;
+  for (const auto& f : files) {
+    const hevsim::vehicle::vehicle_spec spec = hevsim::io::load_vehicle(f);
+    const hevsim::vehicle::built_vehicle b = hevsim::vehicle::build_vehicle(spec, data_dir());
+    vehicle_report v{spec.id, spec.name, "mpge", {}};
+    for (const auto& c : optimal_cycles()) v.rows.push_back({c.name, c.name, std::nullopt, std::nullopt});
+    std::visit(
+        [&](const auto& pt) {
+          using T = std::decay_t<decltype(pt)>;
+          if constexpr (std::is_same_v<T, hevsim::vehicle::power_split_car> ||
+                        std::is_same_v<T, hevsim::vehicle::parallel_car<6>>) {
+            run_hybrid_variant(v, pt, optimal_cycles(), "default", b.soc_start_a, b.soc_start_b);
+            run_optimal_variants(v, pt, "default", b.soc_start_a, b.soc_start_b);
+          } else {
+            throw hevsim::data_error(f + ": not a power split or a six-speed parallel hybrid, the types the "
+                                         "optimal-control comparison is compiled for");
+          }
+        },
+        b.powertrain);
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 /// The section: every row, the gaps to the optimum, and where DP ≤ ECMS ≤
 /// rule does not hold.
 inline void print_optimal_section(std::ostream& os, const std::vector<convergence_point>& conv,
-                                  const std::string& conv_vehicle) {
+                                  const std::string& conv_vehicle, const std::vector<vehicle_report>& built) {
   os << "## Optimal energy management: rule-based, ECMS and dynamic programming\n\n"
-     << "Each composed hybrid of the report under its own rule-based manager, under ECMS "
+     << "Each composed hybrid of the report, and each of the " << built.size()
+     << " hybrids that the builder makes from a spec sheet in `data/vehicles/` (`hevsim::vehicle::build_vehicle`; "
+        "their runs are listed at the end of this section), under its own rule-based manager, under ECMS "
         "(`hevsim::dp::ecms_control`: each step the candidate of least fuel power + s · battery power, s0 found "
         "by bisection in ["
      << ecms_s0_lo << ", " << ecms_s0_hi
@@ -272,7 +320,7 @@ inline void print_optimal_section(std::ostream& os, const std::vector<convergenc
      << " of the starting SoC; all three are compared at ΔSoC = 0 by the rule's own J1711 line (fuel per metre "
         "against ΔSoC, two runs), the rule's figure being that line's value at 0. Fuel is MJ per 100 km "
         "(lower is better); gaps are to the optimum. The ECMS and DP runs are ordinary runs, filed in "
-        "`docs/results.json` as variants `default ECMS` and `default DP` (the runs tables above list their limits "
+        "`docs/results.json` as variants `default ECMS` and `default DP` (the runs tables list their limits "
         "and balances).\n\n";
   os << "| vehicle | variant | cycle | rule MJ/100 km | ECMS | DP | rule gap | ECMS gap | ECMS s0 | ΔSoC ECMS / DP | "
         "DP passes, plan vs replay | trace missed kJ rule / ECMS / DP | balance ECMS / DP | DP ≤ ECMS ≤ rule |\n"
@@ -323,6 +371,10 @@ inline void print_optimal_section(std::ostream& os, const std::vector<convergenc
     os << "| " << p.soc_points << " | " << p.candidates << " | " << fmt(p.fuel_J_per_m / 10.0, 3) << " | "
        << fmt(100.0 * (p.fuel_J_per_m / finest - 1.0), 2) << " % | " << fmt(p.dsoc, 4) << " |\n";
   os << "\n";
+  for (const auto& v : built) {
+    os << "Runs, limits and balance of `" << v.id << "` (" << v.title << ", built from its spec sheet):\n\n";
+    print_limits(os, v);
+  }
 }
 
 }  // namespace report

@@ -25,9 +25,6 @@
 #include <string>
 #include <vector>
 
-#if defined(__unix__) || defined(__APPLE__)
-#include <unistd.h>
-#endif
 
 namespace {
 
@@ -38,24 +35,6 @@ struct body_variant {
   double mass_kg;
   double drag_coefficient;
 };
-
-bool stderr_is_terminal() {
-#if defined(__unix__) || defined(__APPLE__)
-  return isatty(STDERR_FILENO) != 0;
-#else
-  return false;
-#endif
-}
-
-/// A one-line bar, redrawn in place: [#####     ] 12/40 runs.
-void draw_progress(std::size_t done, std::size_t total) {
-  constexpr std::size_t width = 40;
-  const std::size_t filled = total ? done * width / total : width;
-  std::fprintf(stderr, "\r[%s%s] %zu/%zu runs", std::string(filled, '#').c_str(),
-               std::string(width - filled, ' ').c_str(), done, total);
-  if (done == total) std::fputc('\n', stderr);
-  std::fflush(stderr);
-}
 
 /// "1,2.5,3" → {1, 2.5, 3}.
 /// @throws data_error naming the option and the item that is not a positive number.
@@ -180,7 +159,7 @@ int main(int argc, char** argv) {
 
     sweep_options opt;
     opt.threads = threads;
-    if (stderr_is_terminal()) opt.progress = draw_progress;
+    opt.progress = hevsim::io::terminal_progress("runs");
     const sweep_results res = sweep(
         grid, cycles,
         [&](const body_variant& v) {

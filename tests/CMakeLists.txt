@@ -70,7 +70,9 @@ add_test(NAME install.find_package
     -D "CXX_COMPILER=${CMAKE_CXX_COMPILER}"
     -D "CONFIG=$<CONFIG>"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake")
-set_tests_properties(install.find_package PROPERTIES TIMEOUT 600)
+# RESOURCE_LOCK: cli.installed and python.pytest install the same build tree
+# (its install_manifest.txt), so no two of them run at once under ctest -j.
+set_tests_properties(install.find_package PROPERTIES TIMEOUT 600 RESOURCE_LOCK hevsim_install_tree)
 
 # ---------------------------------------------------------------------------
 # Compile-fail tests (tests/compile_fail/): each <case>_ko.cpp misuses the parts API

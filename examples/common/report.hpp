@@ -3,6 +3,7 @@
 // published numbers next to hevsim's, tables, JSON records and the
 // --check / --json command line.
 #include <hevsim/hevsim.hpp>
+#include <hevsim/io/cli_support.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -293,45 +294,9 @@ inline void print_soc_corrections(std::ostream& os, const vehicle_report& v) {
   os << "\n";
 }
 
-/// One machine-readable record per run.
+/// One machine-readable record per run (the command line's record).
 inline nlohmann::json to_json(const hevsim::run_result& r, const hevsim::summary_recorder* ranges = nullptr) {
-  nlohmann::json j;
-  j["vehicle"] = r.vehicle;
-  j["cycle"] = r.cycle;
-  j["variant"] = r.variant;
-  j["distance_mi"] = r.distance_mi();
-  j["distance_m"] = r.distance_m;
-  j["fuel_J"] = r.fuel_J;
-  j["fuel_L"] = r.fuel_L;
-  j["mpge"] = r.mpge();
-  j["l_per_100km"] = r.l_per_100km();
-  j["mean_engine_efficiency"] = r.mean_engine_efficiency();
-  j["balance_residual"] = r.balance_residual();
-  if (r.initial_soc > 0.0) {
-    j["initial_soc"] = r.initial_soc;
-    j["final_soc"] = r.final_soc;
-    j["motor_Wh_per_mi"] = r.motor_Wh_per_mi();
-    j["battery_Wh_per_mi"] = r.battery_Wh_per_mi();
-    j["net_energy_change_ratio"] = r.net_energy_change_ratio();
-  }
-  j["mile_m"] = r.conventions.mile_m;
-  j["gallon_J"] = r.conventions.gallon_J;
-  nlohmann::json led;
-  hevsim::detail::for_each_member(r.ledger.sources, [&](const char* n, double v) { led["sources"][n] = v; });
-  hevsim::detail::for_each_member(r.ledger.sinks, [&](const char* n, double v) { led["sinks"][n] = v; });
-  hevsim::detail::for_each_member(r.ledger.stored, [&](const char* n, double v) { led["stored"][n] = v; });
-  j["ledger_J"] = led;
-  hevsim::detail::for_each_member(r.counters, [&](const char* n, const hevsim::limit_counter& c) {
-    j["limits"][n] = {{"steps", c.steps}, {"seconds", c.seconds}, {"worst", c.worst}, {"energy_J", c.energy_J}};
-  });
-  // Lines and counters that parts declare for themselves (composed powertrains).
-  for (const auto& a : r.parts.accounts) j["part_ledger_J"][a.name] = a.J;
-  for (const auto& c : r.parts.counters)
-    j["part_limits"][c.name] = {{"steps", c.counter.steps}, {"seconds", c.counter.seconds},
-                                {"worst", c.counter.worst}, {"energy_J", c.counter.energy_J}};
-  if (ranges)
-    for (const auto& rg : ranges->ranges) j["operating_range"][rg.name] = {rg.min, rg.max};
-  return j;
+  return hevsim::io::run_record(r, ranges);
 }
 
 /// Checks every run: finite numbers and a closed energy balance.

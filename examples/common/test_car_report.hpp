@@ -130,13 +130,7 @@ inline std::vector<test_car_prediction> predict_test_cars(const std::vector<hevs
   return out;
 }
 
-/// A CSV field: quoted when it holds a comma, a quote or a line break.
-inline std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
+using hevsim::io::csv_field;
 
 /// test_vehicle_id,config_number,ftp_mpg,hwy_mpg,status (mpg to 0.1, as the list rounds).
 inline void write_predictions(std::ostream& os, const std::vector<test_car_prediction>& p) {

@@ -10,7 +10,9 @@ import pytest
 SOURCE_DIR = os.environ.get("HEVSIM_SOURCE_DIR",
                             os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..")))
 DATA_DIR = os.path.join(SOURCE_DIR, "data")
-VEHICLE_FILES = sorted(glob.glob(os.path.join(DATA_DIR, "vehicles", "*.json")))
+# Every vehicle file: data/vehicles/ and the worked example(s) in data/vehicles/examples/.
+VEHICLE_FILES = sorted(glob.glob(os.path.join(DATA_DIR, "vehicles", "*.json")) +
+                       glob.glob(os.path.join(DATA_DIR, "vehicles", "examples", "*.json")))
 
 
 @pytest.fixture(scope="session")

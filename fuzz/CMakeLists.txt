@@ -8,7 +8,7 @@ endif()
 
 set(hevsim_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
-foreach(name IN ITEMS cycle engine_map motor_map cvt_map battery test_cars)
+foreach(name IN ITEMS cycle engine_map motor_map cvt_map battery test_cars vehicle)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   hevsim_add_program(fuzz_${name})
   target_compile_options(fuzz_${name} PRIVATE ${hevsim_fuzz_flags})

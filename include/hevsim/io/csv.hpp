@@ -14,6 +14,21 @@
 
 namespace hevsim::io {
 
+/// Throws if a file just opened as `f` starts with a UTF-8 byte-order mark
+/// (bytes EF BB BF), which every loader refuses rather than reading it as
+/// part of the first header name or JSON token; otherwise leaves `f` at the
+/// start. Every path overload of the loaders calls it.
+/// @throws data_error "PATH: starts with a UTF-8 byte-order mark ...".
+inline void reject_utf8_bom(std::istream& f, const std::string& path) {
+  char b[3] = {};
+  f.read(b, 3);
+  if (f.gcount() == 3 && b[0] == '\xEF' && b[1] == '\xBB' && b[2] == '\xBF')
+    throw data_error(hevsim::detail::concat(
+        path, ": starts with a UTF-8 byte-order mark (bytes EF BB BF); save it as UTF-8 without a BOM"));
+  f.clear();
+  f.seekg(0);
+}
+
 /// A numeric CSV file: its header names and rows of finite numbers.
 struct csv_table {
   std::string path;  ///< the file, or the display name given for a stream
@@ -124,6 +139,7 @@ inline bool parse_finite(const std::string& txt, double& v) {
 [[nodiscard]] inline csv_table read_csv(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw data_error(hevsim::detail::concat(path, ": cannot open file"));
+  reject_utf8_bom(f, path);
   return read_csv(f, path);
 }
 

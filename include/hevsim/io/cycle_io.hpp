@@ -121,6 +121,7 @@ inline std::uint8_t key_value(const csv_table& t, std::size_t k, int col) {
 [[nodiscard]] inline drive_cycle load_cycle(const std::string& path, const cycle_options& opt = {}) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw data_error(hevsim::detail::concat(path, ": cannot open file"));
+  reject_utf8_bom(f, path);
   return load_cycle(f, path, opt);
 }
 

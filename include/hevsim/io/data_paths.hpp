@@ -83,6 +83,7 @@ namespace hevsim::io {
 [[nodiscard]] inline nlohmann::json read_vehicle_json(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw data_error(hevsim::detail::concat(path, ": cannot open file"));
+  reject_utf8_bom(in, path);
   try {
     return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {

@@ -20,6 +20,7 @@
 #include <hevsim/components/engine_data.hpp>
 #include <hevsim/components/map_motor.hpp>
 #include <hevsim/core/error.hpp>
+#include <hevsim/io/csv.hpp>
 
 namespace hevsim::io {
 
@@ -173,6 +174,7 @@ template <class Load>
 [[nodiscard]] auto from_file(const std::string& path, Load&& load) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw data_error(concat(path, ": cannot open file"));
+  reject_utf8_bom(f, path);
   return load(f, path);
 }
 }  // namespace detail

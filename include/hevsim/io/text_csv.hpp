@@ -146,6 +146,7 @@ class text_row {
 [[nodiscard]] inline text_table read_text_csv(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw data_error(hevsim::detail::concat(path, ": cannot open"));
+  reject_utf8_bom(f, path);
   return read_text_csv(f, path);
 }
 

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include <hevsim/core/error.hpp>
+#include <hevsim/io/csv.hpp>
 #include <hevsim/vehicle/spec.hpp>
 
 namespace hevsim::io {
@@ -283,6 +284,7 @@ class strict_object {
 [[nodiscard]] inline vehicle::vehicle_spec load_vehicle(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw data_error(hevsim::detail::concat(path, ": cannot open file"));
+  reject_utf8_bom(in, path);
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);

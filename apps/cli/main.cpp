@@ -31,6 +31,7 @@
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/sweep.hpp>
 #include <hevsim/io/cli_support.hpp>
+#include <hevsim/io/plausibility.hpp>
 #include <hevsim/io/vehicle_json.hpp>
 #include <hevsim/vehicle/builder.hpp>
 #include <hevsim/vehicle/cycle_run.hpp>
@@ -152,16 +153,42 @@ std::string sci(double v) {
   return buf;
 }
 
+/// Implausible inputs (io/plausibility.hpp): printed on stderr as
+/// "warning: WHERE: MESSAGE" when found, and kept as "WHERE: MESSAGE" for
+/// the --json records.
+std::vector<std::string> report_warnings(const std::vector<hevsim::io::input_warning>& ws) {
+  std::vector<std::string> out;
+  for (const auto& w : ws) {
+    std::cerr << "warning: " << w.where << ": " << w.message << "\n";
+    out.push_back(w.where + ": " + w.message);
+  }
+  return out;
+}
+
+/// A cycle from the command line, checked for plausibility.
+struct cycle_input {
+  hevsim::drive_cycle cycle;
+  std::vector<std::string> warnings;
+};
+
+cycle_input load_cycle_checked(const std::string& arg, const std::string& data) {
+  hevsim::drive_cycle c = hevsim::io::resolve_cycle(arg, data);
+  std::vector<std::string> w = report_warnings(hevsim::io::check_cycle(c, arg));
+  return {std::move(c), std::move(w)};
+}
+
 /// A loaded and built vehicle file.
 struct vehicle_input {
   hevsim::vehicle::vehicle_spec spec;
   hevsim::vehicle::built_vehicle built;
+  std::vector<std::string> warnings;  ///< implausible values in the file
 };
 
 vehicle_input load_and_build(const std::string& arg, const std::string& data) {
   hevsim::vehicle::vehicle_spec spec = hevsim::io::load_vehicle(hevsim::io::resolve_vehicle_path(arg, data));
+  std::vector<std::string> warnings = report_warnings(hevsim::io::check_vehicle_spec(spec, spec.file));
   hevsim::vehicle::built_vehicle built = hevsim::vehicle::build_vehicle(spec, data);
-  return {std::move(spec), std::move(built)};
+  return {std::move(spec), std::move(built), std::move(warnings)};
 }
 
 /// One run of `hevsim run`, with what is printed and recorded of it.
@@ -223,7 +250,12 @@ struct run_args {
 int cmd_run(const run_args& a) {
   const std::string data = find_data_dir();
   std::vector<hevsim::drive_cycle> cycles;
-  for (const auto& c : a.cycles) cycles.push_back(hevsim::io::resolve_cycle(c, data));
+  std::vector<std::vector<std::string>> cycle_warnings;
+  for (const auto& c : a.cycles) {
+    cycle_input in = load_cycle_checked(c, data);
+    cycles.push_back(std::move(in.cycle));
+    cycle_warnings.push_back(std::move(in.warnings));
+  }
   std::vector<vehicle_input> vehicles;
   for (const auto& arg : a.vehicles) vehicles.push_back(load_and_build(arg, data));
   // The trace files, named before anything runs: two runs may not share one.
@@ -259,6 +291,8 @@ int cmd_run(const run_args& a) {
       hevsim::vehicle::run_recorder rec;
       if (!a.trace.empty()) rec.trace = &trace;
       row.run = hevsim::vehicle::run_built(v.built, cycles[k], rec);
+      row.run.warnings = v.warnings;
+      row.run.warnings.insert(row.run.warnings.end(), cycle_warnings[k].begin(), cycle_warnings[k].end());
       row.ranges = std::move(rec.summary);
       if (!a.trace.empty()) trace.write_csv(trace_files[i][k].string());
       row.figures = hevsim::io::cycle_figures_of(row.run, v.spec.arch, v.built.charger_efficiency);
@@ -292,11 +326,12 @@ int cmd_label(const label_args& a) {
     hevsim::vehicle::vehicle_spec spec;
     hevsim::vehicle::vehicle_label label;
     std::vector<std::string> failures;
+    std::vector<std::string> warnings;
   };
   std::vector<entry> entries;
   for (const auto& arg : a.vehicles) {
     vehicle_input v = load_and_build(arg, data);
-    entry e{std::move(v.spec), hevsim::vehicle::run_label(v.built, udds, hwfet), {}};
+    entry e{std::move(v.spec), hevsim::vehicle::run_label(v.built, udds, hwfet), {}, std::move(v.warnings)};
     for (const auto* c : {&e.label.udds, &e.label.hwfet}) {
       for (auto& f : hevsim::io::limit_failures(c->run)) e.failures.push_back(std::move(f));
       if (c->soc) {
@@ -369,6 +404,7 @@ int cmd_label(const label_args& a) {
                        {"file", e.spec.file},            {"architecture", hevsim::vehicle::to_string(e.spec.arch)},
                        {"assumptions", l.assumptions},  {"notes", e.spec.notes},
                        {"limits_failed", e.failures}};
+      if (!e.warnings.empty()) j["warnings"] = e.warnings;
       if (l.electric) {
         j["unadjusted_kWh_per_mi"] = figures(l.ev.unadjusted_kWh_per_mi);
         j["label_kWh_per_mi"] = figures(l.ev.label_kWh_per_mi);
@@ -403,7 +439,7 @@ int cmd_sweep(const sweep_args& a) {
   const std::string data = find_data_dir();
   const std::vector<hevsim::io::grid_axis> axes = hevsim::io::parse_sets(a.sets);
   std::vector<hevsim::drive_cycle> cycles;
-  for (const auto& c : a.cycles) cycles.push_back(hevsim::io::resolve_cycle(c, data));
+  for (const auto& c : a.cycles) cycles.push_back(load_cycle_checked(c, data).cycle);
 
   // The file as load_vehicle reads it, kept as JSON to be changed point by point.
   const std::string file = hevsim::io::resolve_vehicle_path(a.vehicle, data);
@@ -417,6 +453,17 @@ int cmd_sweep(const sweep_args& a) {
                                  [&](std::size_t, const auto&, const nlohmann::json& j, const std::string& name) {
                                    specs.push_back(hevsim::io::parse_vehicle(j, name));
                                  });
+  // Implausible values, each said once (not once per point): a point's
+  // warning names the point (its file name has the --set values).
+  {
+    std::vector<hevsim::io::input_warning> all;
+    for (const auto& s : specs)
+      for (auto& w : hevsim::io::check_vehicle_spec(s, s.file))
+        if (std::none_of(all.begin(), all.end(),
+                         [&](const auto& x) { return x.where == w.where && x.message == w.message; }))
+          all.push_back(std::move(w));
+    (void)report_warnings(all);
+  }
 
   // Written to FILE.tmp and renamed when every row is written: a failed
   // sweep leaves FILE as it was.

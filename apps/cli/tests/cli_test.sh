@@ -148,6 +148,31 @@ case "$case_name" in
     has "$err" "would both write"
     # Without --trace the same cycle twice is fine.
     run 0 "$hevsim" run "$vehicle" --cycle hwfet --cycle hwfet ;;
+  implausible)
+    # 100 000 kW (watts in a kW field): it runs, with a warning on stderr and in the record.
+    sed 's/"rated_power_kW": 98.0/"rated_power_kW": 100000/' "$vehicle" >"$work/watts.json"
+    grep -q '"rated_power_kW": 100000' "$work/watts.json" || fail "sed did not change the copy"
+    run 0 "$hevsim" run "$work/watts.json" --cycle udds --json "$work/run.json"
+    has "$err" "warning: $work/watts.json: field 'engine.rated_power_kW': 100000 kW is above 1500 kW"
+    has "$err" "W in a kW field"
+    has "$work/run.json" '"warnings": ['
+    has "$work/run.json" "field 'engine.rated_power_kW'"
+    run 0 "$hevsim" label "$work/watts.json" --json "$work/label.json"
+    has "$err" "warning: $work/watts.json: field 'engine.rated_power_kW'"
+    has "$work/label.json" '"warnings": ['
+    # The UDDS in km/h in its m/s column: a warning naming km/h (it runs, and no car follows
+    # 91 m/s: exit 1); times 10, an error (exit 2).
+    awk -F, 'NR == 1 { print; next } { $2 = $2 * 3.6; print }' OFS=, "$cycles/udds.csv" >"$work/udds_kmh.csv"
+    run 1 "$hevsim" run "$vehicle" --cycle "$work/udds_kmh.csv"
+    has "$err" "warning: $work/udds_kmh.csv: column speed_mps"
+    has "$err" "km/h or mph in an m/s column?"
+    awk -F, 'NR == 1 { print; next } { $2 = $2 * 10; print }' OFS=, "$cycles/udds.csv" >"$work/udds_x10.csv"
+    run 2 "$hevsim" run "$vehicle" --cycle "$work/udds_x10.csv"
+    has "$err" "hevsim: error: $work/udds_x10.csv: column speed_mps"
+    has "$err" "above 150 m/s"
+    # A sweep says it once per point, and runs.
+    run 0 "$hevsim" sweep "$work/watts.json" --set test_mass_kg=1500 --cycle udds --out "$work/sweep.csv"
+    has "$err" "warning: " ;;
   label)
     run 0 "$hevsim" label "$vehicle" --json "$work/label.json"
     has "$out" "| 2016 TOYOTA Corolla 4cyl 2WD | conventional |"

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <hevsim/core/counter.hpp>
 #include <hevsim/core/ledger.hpp>
@@ -128,6 +129,9 @@ struct run_result {
   energy_ledger ledger{};
   run_counters counters{};
   part_totals parts{};  ///< accounts and counters that parts declare for themselves (see part_ledger.hpp)
+  /// Implausible inputs ("WHERE: MESSAGE", io/plausibility.hpp) that whoever
+  /// loaded the vehicle and cycle attached; the simulation leaves it empty.
+  std::vector<std::string> warnings{};
 
   [[nodiscard]] double distance_mi() const noexcept { return distance_m / conventions.mile_m; }
   /// Miles per gallon of gasoline equivalent (fuel energy only).

@@ -90,6 +90,7 @@ namespace hevsim::io {
   j["limits"] = limits_record(r.counters);
   if (!r.parts.accounts.empty()) j["part_ledger_J"] = part_ledger_record(r.parts);
   if (!r.parts.counters.empty()) j["part_limits"] = part_limits_record(r.parts);
+  if (!r.warnings.empty()) j["warnings"] = r.warnings;  // absent when empty: records stay as before
   if (ranges)
     for (const auto& rg : ranges->ranges) j["operating_range"][rg.name] = {rg.min, rg.max};
   return j;

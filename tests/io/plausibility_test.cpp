@@ -1,0 +1,157 @@
+// Unit tests for io/plausibility.hpp: implausible values warn, impossible
+// ones throw, and nothing in data/ does either.
+#include <doctest/doctest.h>
+
+#include <hevsim/core/cycle.hpp>
+#include <hevsim/core/error.hpp>
+#include <hevsim/io/cycle_io.hpp>
+#include <hevsim/io/plausibility.hpp>
+#include <hevsim/io/vehicle_json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "support/test_support.hpp"
+
+using hevsim::io::check_cycle;
+using hevsim::io::check_vehicle_spec;
+using hevsim::io::input_warning;
+using hevsim_test::contains;
+using hevsim_test::data_error_message;
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path data = HEVSIM_DATA_DIR;
+
+std::string all_text(const std::vector<input_warning>& ws) {
+  std::string s;
+  for (const auto& w : ws) s += w.where + ": " + w.message + "\n";
+  return s;
+}
+
+hevsim::drive_cycle scaled_udds(double factor) {
+  hevsim::drive_cycle c = hevsim::io::load_cycle((data / "cycles" / "udds.csv").string());
+  for (double& v : c.speed_mps) v *= factor;
+  return c;
+}
+
+hevsim::vehicle::vehicle_spec corolla() {
+  return hevsim::io::load_vehicle((data / "vehicles" / "2016_toyota_corolla_4cyl_2wd.json").string());
+}
+
+}  // namespace
+
+TEST_CASE("check_cycle: the UDDS in km/h given as m/s warns, naming km/h and the column") {
+  const auto ws = check_cycle(scaled_udds(3.6), "udds_kmh.csv");
+  REQUIRE_FALSE(ws.empty());
+  const std::string text = all_text(ws);
+  CHECK(contains(ws.front().where, "udds_kmh.csv"));
+  CHECK(contains(ws.front().where, "speed_mps"));
+  CHECK(contains(text, "km/h"));
+  CHECK(contains(text, "above 70 m/s"));
+}
+
+TEST_CASE("check_cycle: the UDDS times 10 is beyond any road vehicle: data_error naming the cycle, bound and mistake") {
+  const std::string msg = data_error_message([] { (void)check_cycle(scaled_udds(10.0), "udds_x10.csv"); });
+  REQUIRE_FALSE(msg.empty());
+  CHECK(contains(msg, "udds_x10.csv"));
+  CHECK(contains(msg, "speed_mps"));
+  CHECK(contains(msg, "above 150 m/s"));
+  CHECK(contains(msg, "km/h or mph"));
+}
+
+TEST_CASE("check_cycle: an acceleration no tyre gives warns, then throws") {
+  hevsim::drive_cycle c;
+  c.name = "jump";
+  c.dt_s = 1.0;
+  c.speed_mps = {0.0, 8.0, 8.0, 0.0};
+  const std::string text = all_text(check_cycle(c, "jump.csv"));
+  CHECK(contains(text, "|acceleration|"));
+  CHECK(contains(text, "8 m/s² is above 6 m/s²"));
+  c.speed_mps = {0.0, 20.0, 20.0, 0.0};
+  const std::string msg = data_error_message([&] { (void)check_cycle(c, "jump.csv"); });
+  CHECK(contains(msg, "above 15 m/s²"));
+}
+
+TEST_CASE("check_cycle: a grade in per cent warns, then throws") {
+  hevsim::drive_cycle c;
+  c.name = "hill";
+  c.speed_mps = {0.0, 1.0, 0.0};
+  c.grade = {0.0, 0.5, 0.0};
+  CHECK(contains(all_text(check_cycle(c, "hill.csv")), "per cent"));
+  c.grade = {0.0, 6.0, 0.0};
+  CHECK(contains(data_error_message([&] { (void)check_cycle(c, "hill.csv"); }), "column grade"));
+}
+
+TEST_CASE("check_vehicle_spec: an engine of 100 000 kW warns: W in a kW field") {
+  auto s = corolla();
+  s.engine->rated_power_kW = 100000.0;
+  const auto ws = check_vehicle_spec(s, "big.json");
+  REQUIRE(ws.size() == 1);
+  CHECK(ws.front().where == "big.json: field 'engine.rated_power_kW'");
+  CHECK(contains(ws.front().message, "100000 kW is above 1500 kW"));
+  CHECK(contains(ws.front().message, "W in a kW field"));
+  s.engine->rated_power_kW = 98000000.0;  // 98 kW in mW: no vehicle
+  const std::string msg = data_error_message([&] { (void)check_vehicle_spec(s, "big.json"); });
+  CHECK(contains(msg, "big.json: field 'engine.rated_power_kW' is 98000000 kW, above 200000 kW"));
+}
+
+TEST_CASE("check_vehicle_spec: mass, wheel, road load and battery bounds") {
+  auto s = corolla();
+  s.test_mass_kg = 1.5;  // tonnes
+  s.wheel_radius_m = 1.2;
+  s.road_load.cd_crr->frontal_area_m2 = 24.0;  // ft²
+  s.road_load.cd_crr->rolling_coefficient = 0.9;  // per cent
+  const std::string text = all_text(check_vehicle_spec(s, "car.json"));
+  CHECK(contains(text, "car.json: field 'test_mass_kg': 1.5 kg is below 50 kg"));
+  CHECK(contains(text, "tonnes"));
+  CHECK(contains(text, "field 'wheel_radius_m'"));
+  CHECK(contains(text, "ft²"));
+  CHECK(contains(text, "field 'road_load.rolling_coefficient'"));
+  s = corolla();
+  s.wheel_radius_m = 310.0;  // mm
+  CHECK(contains(data_error_message([&] { (void)check_vehicle_spec(s, "car.json"); }), "mm"));
+
+  // EPA coefficients: C a hundred times a car's warns; metric-sized values too.
+  auto abc = hevsim::io::load_vehicle((data / "vehicles" / "examples" / "compact_sedan_abc.json").string());
+  abc.road_load.abc->c_lbf_per_mph2 = 1.8;
+  const std::string t2 = all_text(check_vehicle_spec(abc, "abc.json"));
+  CHECK(contains(t2, "field 'road_load.C_lbf_per_mph2': 1.8 lbf/mph² is above 0.3 lbf/mph²"));
+  abc.road_load.abc->c_lbf_per_mph2 = 18.0;
+  CHECK(contains(data_error_message([&] { (void)check_vehicle_spec(abc, "abc.json"); }), "C_lbf_per_mph2"));
+
+  auto ev = hevsim::io::load_vehicle((data / "vehicles" / "2017_chevrolet_bolt.json").string());
+  ev.battery->energy_kWh = 60000.0;  // Wh
+  CHECK(contains(data_error_message([&] { (void)check_vehicle_spec(ev, "ev.json"); }), "Wh in a kWh field"));
+}
+
+TEST_CASE("plausibility: no vehicle file in data/vehicles and no cycle in data/cycles warns") {
+  int vehicles = 0, cycles = 0;
+  for (const auto& e : fs::recursive_directory_iterator(data / "vehicles")) {
+    if (e.path().extension() != ".json") continue;
+    const std::string f = e.path().string();
+    CAPTURE(f);
+    const auto s = hevsim::io::load_vehicle(f);
+    CHECK(all_text(check_vehicle_spec(s, f)) == "");
+    ++vehicles;
+  }
+  for (const auto& e : fs::directory_iterator(data / "cycles")) {
+    if (e.path().extension() != ".csv") continue;
+    const std::string f = e.path().string();
+    const auto header = [&] {
+      std::ifstream in(f);
+      std::string h;
+      std::getline(in, h);
+      return h;
+    }();
+    if (!contains(header, "speed_mps")) continue;  // a key-on file (ftp75_key_on.csv)
+    CAPTURE(f);
+    CHECK(all_text(check_cycle(hevsim::io::load_cycle(f), f)) == "");
+    ++cycles;
+  }
+  CHECK(vehicles >= 60);
+  CHECK(cycles >= 20);
+}

@@ -14,3 +14,12 @@ foreach(name IN ITEMS cycle engine_map motor_map cvt_map battery test_cars vehic
   target_compile_options(fuzz_${name} PRIVATE ${hevsim_fuzz_flags})
   target_link_options(fuzz_${name} PRIVATE ${hevsim_fuzz_flags})
 endforeach()
+
+# The command line's argument handling: hevsim_cli::parse (apps/cli/app.cpp)
+# on the fuzzer's arguments.
+include(${PROJECT_SOURCE_DIR}/cmake/HevsimCli11.cmake)
+add_executable(fuzz_cli fuzz_cli.cpp ${PROJECT_SOURCE_DIR}/apps/cli/app.cpp)
+hevsim_add_program(fuzz_cli)
+target_link_libraries(fuzz_cli PRIVATE ${HEVSIM_CLI11})
+target_compile_options(fuzz_cli PRIVATE ${hevsim_fuzz_flags})
+target_link_options(fuzz_cli PRIVATE ${hevsim_fuzz_flags})

@@ -1,21 +1,11 @@
-# The hevsim command line (main.cpp): target hevsim_cli, program `hevsim`,
+# The hevsim command line (main.cpp, app.cpp): target hevsim_cli, program `hevsim`,
 # installed into the install's bindir beside the library and data/.
 
-# CLI11 (Debian libcli11-dev) through its package config; a header-only
-# install without one is found by its header.
-find_package(CLI11 CONFIG QUIET)
-if(TARGET CLI11::CLI11)
-  set(hevsim_cli11 CLI11::CLI11)
-else()
-  find_path(HEVSIM_CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
-  add_library(hevsim_cli11 INTERFACE)
-  target_include_directories(hevsim_cli11 SYSTEM INTERFACE "${HEVSIM_CLI11_INCLUDE_DIR}")
-  set(hevsim_cli11 hevsim_cli11)
-endif()
+include(${PROJECT_SOURCE_DIR}/cmake/HevsimCli11.cmake)
 
-add_executable(hevsim_cli main.cpp)
+add_executable(hevsim_cli main.cpp app.cpp)
 set_target_properties(hevsim_cli PROPERTIES OUTPUT_NAME hevsim)
-target_link_libraries(hevsim_cli PRIVATE ${hevsim_cli11})
+target_link_libraries(hevsim_cli PRIVATE ${HEVSIM_CLI11})
 hevsim_add_program(hevsim_cli)
 # The installed program finds the installed data/ from its own location, so
 # that an install moved as a whole (or installed with --prefix) still works.

@@ -108,10 +108,6 @@ inline bool check_labels(const std::vector<label_entry>& entries, std::ostream& 
   return ok;
 }
 
-inline nlohmann::json figures_json(const hevsim::label::figures& f) {
-  return {{"city", f.city}, {"highway", f.highway}, {"combined", f.combined}};
-}
-
 /// One JSON record per vehicle.
 inline nlohmann::json labels_json(const std::vector<label_entry>& entries) {
   nlohmann::json out = nlohmann::json::array();
@@ -123,21 +119,10 @@ inline nlohmann::json labels_json(const std::vector<label_entry>& entries) {
                      {"architecture", hevsim::vehicle::to_string(e.spec.arch)},
                      {"assumptions", l.assumptions},
                      {"notes", e.spec.notes}};
-    if (l.electric) {
-      j["unadjusted_kWh_per_mi"] = figures_json(l.ev.unadjusted_kWh_per_mi);
-      j["label_kWh_per_mi"] = figures_json(l.ev.label_kWh_per_mi);
-      j["label_mpge"] = figures_json(l.ev.label_mpge);
-    } else {
-      j["unadjusted_mpg"] = figures_json(l.fuel.unadjusted);
-      j["epa2008_mpg"] = figures_json(l.fuel.epa2008);
-      j["epa1985_mpg"] = figures_json(l.fuel.epa1985);
-    }
+    hevsim::io::add_label_records(j, l.electric, l.fuel, l.ev);
     for (const auto* c : {&l.udds, &l.hwfet}) {
       nlohmann::json r{{"balance_residual", c->run.balance_residual()}, {"unserved_share", unserved_share(c->run)}};
-      if (c->soc)
-        r["soc_correction"] = {{"delta_soc_runs", {c->soc->a.delta_soc(), c->soc->b.delta_soc()}},
-                               {"interpolated", c->soc->interpolated},
-                               {"valid", c->soc->valid}};
+      if (c->soc) r["soc_correction"] = hevsim::io::soc_correction_record(*c->soc);
       j["runs"][c->run.cycle] = r;
     }
     out.push_back(j);

@@ -13,14 +13,30 @@ The C++ work runs in the compiled module ``_hevsim`` with the GIL released;
 
 import json
 import os
+import warnings as _warnings
 
 from . import _hevsim, _paths
 from ._hevsim import Cycle, DataError, Result, Vehicle, __version__
 
 __all__ = [
-    "Cycle", "DataError", "Result", "Vehicle", "__version__", "cycle_names", "data_dir", "grid",
+    "Cycle", "DataError", "InputWarning", "Result", "Vehicle", "__version__", "cycle_names", "data_dir", "grid",
     "load_cycle", "load_vehicle", "simulate", "sweep", "vehicle_from_dict",
 ]
+
+
+class InputWarning(UserWarning):
+    """A value that loads but is implausible for its units (a cycle in km/h
+    in an m/s column, an engine of 100 000 kW): "WHERE: MESSAGE", as the
+    command line prints it. Issued once when a vehicle or cycle is loaded;
+    every Result also lists its vehicle's and cycle's in .warnings. Values no
+    vehicle could have raise DataError instead."""
+
+
+def _warned(item):
+    # stacklevel 3: the user's call of load_vehicle / load_cycle / simulate.
+    for w in item.warnings:
+        _warnings.warn(w, InputWarning, stacklevel=3)
+    return item
 
 
 def _own_data_dir():
@@ -65,7 +81,7 @@ def vehicle_from_dict(spec, name=None, data_dir=None):
         text = json.dumps(spec, allow_nan=False)
     except (TypeError, ValueError) as e:
         raise DataError(f"{name}: not a JSON document: {e}") from None
-    return _hevsim.vehicle_from_json(text, name, _dir(data_dir))
+    return _warned(_hevsim.vehicle_from_json(text, name, _dir(data_dir)))
 
 
 def load_vehicle(source, data_dir=None):
@@ -75,7 +91,7 @@ def load_vehicle(source, data_dir=None):
         return source
     if isinstance(source, dict):
         return vehicle_from_dict(source, data_dir=data_dir)
-    return _hevsim.load_vehicle(os.fspath(source), _dir(data_dir))
+    return _warned(_hevsim.load_vehicle(os.fspath(source), _dir(data_dir)))
 
 
 def load_cycle(source, data_dir=None):
@@ -83,7 +99,7 @@ def load_cycle(source, data_dir=None):
     "ftp75" with its key-on file and a cold start, ...); a Cycle as is."""
     if isinstance(source, Cycle):
         return source
-    return _hevsim.load_cycle(os.fspath(source), _dir(data_dir))
+    return _warned(_hevsim.load_cycle(os.fspath(source), _dir(data_dir)))
 
 
 def cycle_names(data_dir=None):

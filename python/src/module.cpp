@@ -31,6 +31,7 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/sweep.hpp>
 #include <hevsim/io/cli_support.hpp>
+#include <hevsim/io/plausibility.hpp>
 #include <hevsim/io/vehicle_json.hpp>
 #include <hevsim/vehicle/builder.hpp>
 #include <hevsim/vehicle/cycle_run.hpp>
@@ -60,7 +61,18 @@ struct py_vehicle {
   std::string json_text;
   std::string data_dir;  ///< the data/ its maps came from
   std::shared_ptr<const hevsim::vehicle::built_vehicle> built;
+  std::vector<std::string> warnings;  ///< implausible values in the spec (io/plausibility.hpp)
 };
+
+std::vector<std::string> texts(const std::vector<hevsim::io::input_warning>& ws) {
+  std::vector<std::string> out;
+  for (const auto& w : ws) out.push_back(hevsim::io::to_string(w));
+  return out;
+}
+
+/// A cycle's implausible values; throws data_error for impossible ones (as
+/// the command line does after loading a cycle).
+std::vector<std::string> cycle_warnings(const drive_cycle& c) { return texts(hevsim::io::check_cycle(c, c.name)); }
 
 std::shared_ptr<py_vehicle> built_from(hevsim::vehicle::vehicle_spec spec, const nlohmann::json& j,
                                        const std::string& data_dir) {
@@ -68,6 +80,7 @@ std::shared_ptr<py_vehicle> built_from(hevsim::vehicle::vehicle_spec spec, const
   v->spec = std::move(spec);
   v->json_text = j.dump();
   v->data_dir = data_dir;
+  v->warnings = texts(hevsim::io::check_vehicle_spec(v->spec, v->spec.file));
   v->built = std::make_shared<const hevsim::vehicle::built_vehicle>(hevsim::vehicle::build_vehicle(v->spec, data_dir));
   return v;
 }
@@ -112,8 +125,9 @@ struct py_result {
   }
 };
 
-/// Runs `v` on `c`. Touches no Python object (runs with the GIL released).
-py_result run_one(const py_vehicle& v, const drive_cycle& c, bool trace) {
+/// Runs `v` on `c`; the result carries the vehicle's warnings, then the
+/// cycle's (`c_warnings`). Touches no Python object (runs with the GIL released).
+py_result run_one(const py_vehicle& v, const drive_cycle& c, const std::vector<std::string>& c_warnings, bool trace) {
   py_result r;
   hevsim::vehicle::run_recorder rec;
   std::shared_ptr<hevsim::trace_recorder> t;
@@ -122,6 +136,8 @@ py_result run_one(const py_vehicle& v, const drive_cycle& c, bool trace) {
     rec.trace = t.get();
   }
   r.run = hevsim::vehicle::run_built(*v.built, c, rec);
+  r.run.warnings = v.warnings;
+  r.run.warnings.insert(r.run.warnings.end(), c_warnings.begin(), c_warnings.end());
   r.arch = v.spec.arch;
   r.charger_efficiency = v.built->charger_efficiency;
   r.ranges = std::move(rec.summary.ranges);
@@ -180,11 +196,12 @@ py::tuple result_state(const py_result& r) {
     trace = py::make_tuple(t.columns, t.rows,
                            py::bytes(reinterpret_cast<const char*>(t.values.data()), t.values.size() * sizeof(double)));
   }
-  return py::make_tuple(1, fixed, accounts, counters, static_cast<int>(r.arch), r.charger_efficiency, ranges, trace);
+  return py::make_tuple(2, fixed, accounts, counters, static_cast<int>(r.arch), r.charger_efficiency, ranges, trace,
+                        r.run.warnings);
 }
 
 py_result result_of_state(const py::tuple& s) {
-  if (s.size() != 8 || s[0].cast<int>() != 1) throw std::runtime_error("hevsim.Result: unknown pickle state");
+  if (s.size() != 9 || s[0].cast<int>() != 2) throw std::runtime_error("hevsim.Result: unknown pickle state");
   py_result r;
   const auto fixed = s[1].cast<py::list>();
   std::size_t n = 0, i = 0;
@@ -212,6 +229,7 @@ py_result result_of_state(const py::tuple& s) {
     std::memcpy(t->values.data(), bytes.data(), t->values.size() * sizeof(double));
     r.trace = std::move(t);
   }
+  r.run.warnings = s[8].cast<std::vector<std::string>>();
   return r;
 }
 
@@ -281,6 +299,7 @@ std::shared_ptr<drive_cycle> make_cycle(std::string name, std::vector<double> sp
   c->grade = std::move(grade);
   c->cold_start = cold_start;
   c->validate();
+  (void)cycle_warnings(*c);  // impossible values (km/h × 10 in m/s) are refused here, as a loaded file's
   return c;
 }
 
@@ -298,13 +317,19 @@ py::array_t<double> to_array(const std::vector<double>& v) { return py::array_t<
 std::vector<py_result> sweep(const std::vector<std::shared_ptr<py_vehicle>>& vehicles,
                              const std::vector<std::shared_ptr<drive_cycle>>& cycles, unsigned threads,
                              std::size_t first_job) {
-  for (const auto& c : cycles) c->validate();  // before any job: a bad cycle is not a job's failure
+  // Before any job: a bad cycle is not a job's failure.
+  std::vector<std::vector<std::string>> c_warnings;
+  for (const auto& c : cycles) {
+    c->validate();
+    c_warnings.push_back(cycle_warnings(*c));
+  }
   hevsim::sweep_options opt;
   opt.threads = threads;
   const std::size_t nc = cycles.size();
   try {
     return hevsim::run_sweep(
-        vehicles.size() * nc, [&](std::size_t i) { return run_one(*vehicles[i / nc], *cycles[i % nc], false); }, opt);
+        vehicles.size() * nc,
+        [&](std::size_t i) { return run_one(*vehicles[i / nc], *cycles[i % nc], c_warnings[i % nc], false); }, opt);
   } catch (const hevsim::sweep_error& e) {
     const std::size_t i = e.job_index();
     std::string inner = e.what();
@@ -375,6 +400,7 @@ PYBIND11_MODULE(_hevsim, m) {
       .def_property_readonly("speed_mps", [](const drive_cycle& c) { return to_array(c.speed_mps); })
       .def_property_readonly("grade", [](const drive_cycle& c) { return to_array(c.grade); })
       .def_property_readonly("key_on", [](const drive_cycle& c) { return c.key_on; })
+      .def_property_readonly("warnings", &cycle_warnings, "Implausible values, as \"WHERE: MESSAGE\"")
       .def_property_readonly("duration_s", &drive_cycle::duration_s)
       .def_property_readonly("distance_m", &drive_cycle::distance_m)
       .def("__len__", &drive_cycle::size)
@@ -395,6 +421,8 @@ PYBIND11_MODULE(_hevsim, m) {
       .def_property_readonly("charger_efficiency", [](const py_vehicle& v) { return v.built->charger_efficiency; })
       .def_property_readonly("data_dir", [](const py_vehicle& v) { return v.data_dir; })
       .def_property_readonly("json", [](const py_vehicle& v) { return v.json_text; })
+      .def_property_readonly("warnings", [](const py_vehicle& v) { return v.warnings; },
+                             "Implausible values in the spec, as \"WHERE: MESSAGE\"")
       .def("__repr__", [](const py_vehicle& v) {
         return concat("<hevsim.Vehicle '", v.spec.id, "' (", hevsim::vehicle::to_string(v.spec.arch), ")>");
       })
@@ -451,6 +479,8 @@ PYBIND11_MODULE(_hevsim, m) {
                              [](const py_result& r) { return to_python(hevsim::io::part_limits_record(r.run.parts)); })
       .def_property_readonly("limits_failed", [](const py_result& r) { return hevsim::io::limit_failures(r.run); })
       .def_property_readonly("limits_hit", [](const py_result& r) { return hevsim::io::limits_hit(r.run); })
+      .def_property_readonly("warnings", [](const py_result& r) { return r.run.warnings; },
+                             "The vehicle's, then the cycle's implausible values, as \"WHERE: MESSAGE\"")
       .def_property_readonly("trace",
                              [](const py_result& r) -> py::object {
                                if (!r.trace) return py::none();
@@ -473,11 +503,13 @@ PYBIND11_MODULE(_hevsim, m) {
   m.def("load_vehicle", &load_vehicle, py::arg("path"), py::arg("data_dir"), release());
   m.def("vehicle_from_json", &vehicle_from_json, py::arg("text"), py::arg("name"), py::arg("data_dir"), release());
   m.def("load_cycle", [](const std::string& arg, const std::string& data_dir) {
-        return std::make_shared<drive_cycle>(hevsim::io::resolve_cycle(arg, data_dir));
+        auto c = std::make_shared<drive_cycle>(hevsim::io::resolve_cycle(arg, data_dir));
+        (void)cycle_warnings(*c);  // refuses impossible values; warnings are the Cycle's .warnings
+        return c;
       }, py::arg("name_or_path"), py::arg("data_dir"), release());
   m.def("cycle_names", &hevsim::io::cycle_names, py::arg("data_dir"));
   m.def("simulate", [](const std::shared_ptr<py_vehicle>& v, const std::shared_ptr<drive_cycle>& c, bool trace) {
-        return run_one(*v, *c, trace);
+        return run_one(*v, *c, cycle_warnings(*c), trace);
       }, py::arg("vehicle"), py::arg("cycle"), py::arg("trace") = false, release());
   m.def("sweep", &sweep, py::arg("vehicles"), py::arg("cycles"), py::arg("threads") = 0u,
         py::arg("first_job") = std::size_t{0}, release());

@@ -79,6 +79,22 @@ TEST_CASE("cli_support: bad grid strings are data_errors naming the option and t
         "--set '=5': must be FIELD=VALUES (e.g. test_mass_kg=1200:1800:13)");
 }
 
+TEST_CASE("cli_support: a --set that is not UTF-8 is a data_error naming the byte (found by fuzz_cli)") {
+  // The fuzzer's input: a value ending in 0xF9 bytes reached nlohmann::json's
+  // dump, whose type_error escaped as an unexpected error (exit 3).
+  const std::string msg = data_error_message([] { (void)parse_set("engine.rated_power_kW=100000\xF9\xF9"); });
+  CHECK(contains(msg, "--set 'engine.rated_power_kW=100000...': not valid UTF-8 at byte 28 (0xF9)"));
+  // RFC 3629 by hand: an overlong '/', a surrogate, a code point above
+  // U+10FFFF and a sequence cut short are refused ...
+  CHECK(contains(data_error_message([] { (void)parse_set("name=\xC0\xAF"); }), "at byte 5 (0xC0)"));
+  CHECK(contains(data_error_message([] { (void)parse_set("name=\xED\xA0\x80"); }), "at byte 6 (0xA0)"));
+  CHECK(contains(data_error_message([] { (void)parse_set("name=\xF4\x90\x80\x80"); }), "at byte 6 (0x90)"));
+  CHECK(contains(data_error_message([] { (void)parse_set("name=\xE2\x82"); }), "at byte 7 (end)"));
+  // ... and two-, three- and four-byte characters are read as they are.
+  CHECK(parse_set("name=R\xC3\xA9sum\xC3\xA9,\xE2\x82\xAC,\xF0\x9F\x9A\x97").values ==
+        std::vector<nlohmann::json>{"R\xC3\xA9sum\xC3\xA9", "\xE2\x82\xAC", "\xF0\x9F\x9A\x97"});
+}
+
 TEST_CASE("cli_support: the full factorial walks the first axis slowest") {
   const std::vector<grid_axis> axes{parse_set("a=1,2"), parse_set("b=10:30:3")};
   REQUIRE(grid_size(axes) == 6);

@@ -6,7 +6,9 @@
 #include <hevsim/core/error.hpp>
 #include <hevsim/io/cycle_io.hpp>
 #include <hevsim/io/plausibility.hpp>
+#include <hevsim/io/text_csv.hpp>
 #include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/test_car.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -126,6 +128,82 @@ TEST_CASE("check_vehicle_spec: mass, wheel, road load and battery bounds") {
   auto ev = hevsim::io::load_vehicle((data / "vehicles" / "2017_chevrolet_bolt.json").string());
   ev.battery->energy_kWh = 60000.0;  // Wh
   CHECK(contains(data_error_message([&] { (void)check_vehicle_spec(ev, "ev.json"); }), "Wh in a kWh field"));
+}
+
+TEST_CASE("check_vehicle_spec: specific power names a slipped decimal or a displacement in cubic inches") {
+  auto s = corolla();
+  s.engine->rated_power_kW = 98.0;
+  s.engine->displacement_L = 1.8;  // 54 kW/L: a car's
+  CHECK(all_text(check_vehicle_spec(s, "car.json")) == "");
+  s.engine->displacement_L = 0.18;  // 98 / 0.18 = 544 kW/L
+  std::string text = all_text(check_vehicle_spec(s, "car.json"));
+  CHECK(contains(text, "car.json: fields 'engine.rated_power_kW' and 'engine.displacement_L': 544 kW/L is above "
+                       "400 kW/L"));
+  CHECK(contains(text, "slipped decimal"));
+  s.engine->displacement_L = 110.0;  // 1.8 L in cubic inches: 98 / 110 = 0.891 kW/L
+  text = all_text(check_vehicle_spec(s, "car.json"));
+  CHECK(contains(text, "0.891 kW/L is below 10 kW/L"));
+  CHECK(contains(text, "field 'engine.displacement_L': 110 L is above 30 L"));
+}
+
+TEST_CASE("check_vehicle_spec: gear order, ratio ranges and the engine speed in top gear") {
+  auto s = corolla();
+  s.gearbox.kind = hevsim::vehicle::gearbox_kind::automatic;
+  s.gearbox.ratios = {3.5, 2.0, 1.4, 1.0, 0.75};
+  s.final_drive.ratio = 3.9;
+  s.wheel_radius_m = 0.31;
+  // By hand: 0.75 × 3.9 × (27.78 m/s / 0.31 m) = 262.1 rad/s = 2 503 rpm at 100 km/h.
+  CHECK(all_text(check_vehicle_spec(s, "car.json")) == "");
+
+  s.gearbox.ratios = {0.75, 1.0, 1.4, 2.0, 3.5};  // listed top gear first
+  std::string text = all_text(check_vehicle_spec(s, "car.json"));
+  CHECK(contains(text, "car.json: field 'gearbox.ratios[1]': 1 is not below gear 0's 0.75"));
+  CHECK(contains(text, "top gear down"));
+  // ... and top gear is now 3.5: 3.5 / 0.75 × 2 503 = 11 680 rpm at 100 km/h.
+  CHECK(contains(text, "11700 rpm is above 10000 rpm"));
+
+  s.gearbox.ratios = {45.0, 2.0, 1.4, 1.0, 0.75};  // an overall first-gear ratio
+  CHECK(contains(all_text(check_vehicle_spec(s, "car.json")), "field 'gearbox.ratios[0]': 45 is above 20"));
+
+  s.gearbox.ratios = {3.5, 2.0, 1.4, 1.0, 0.75};
+  s.final_drive.ratio = 1.0 / 3.9;  // output/input: 2 503 / 3.9² = 165 rpm
+  text = all_text(check_vehicle_spec(s, "car.json"));
+  CHECK(contains(text, "field 'final_drive.ratio'"));
+  CHECK(contains(text, "165 rpm is below 700 rpm"));
+  CHECK(contains(text, "inverted ratio"));
+}
+
+TEST_CASE("check_vehicle_spec: a pack's power over its energy, and A over the weight") {
+  auto ev = hevsim::io::load_vehicle((data / "vehicles" / "2017_chevrolet_bolt.json").string());
+  REQUIRE(ev.battery->max_power_kW);
+  ev.battery->max_power_kW = 160000.0;  // W: 160000 / 60 kWh
+  std::string text = all_text(check_vehicle_spec(ev, "ev.json"));
+  CHECK(contains(text, "fields 'battery.max_power_kW' and 'battery.energy_kWh'"));
+  CHECK(contains(text, "C is above 150 C"));
+  ev.battery->max_power_kW = 10.0;  // 10 kW from 60 kWh: 0.167 C
+  ev.battery->energy_kWh = 60.0;
+  CHECK(contains(all_text(check_vehicle_spec(ev, "ev.json")), "0.167 C is below 0.25 C"));
+
+  auto abc = hevsim::io::load_vehicle((data / "vehicles" / "examples" / "compact_sedan_abc.json").string());
+  abc.road_load.abc->a_lbf = 133.4;  // 30 lbf in N; 1475 kg = 3 252 lb: 133.4 / 3 252 = 0.041
+  text = all_text(check_vehicle_spec(abc, "abc.json"));
+  CHECK(contains(text, "abc.json: fields 'road_load.A_lbf' and 'test_mass_kg' (A over the weight in lbf): 0.041 is "
+                       "above 0.03"));
+  CHECK(contains(text, "A in N"));
+}
+
+TEST_CASE("plausibility: none of the 607 cars of the EPA 2022 test list warns") {
+  std::ifstream in(data / "vehicles" / "epa_test_car_list_2022.csv");
+  const auto rows = hevsim::vehicle::read_test_cars(hevsim::io::read_text_csv(in, "epa_test_car_list_2022.csv"));
+  int checked = 0;
+  for (const auto& r : rows) {
+    if (!r.car) continue;
+    const auto s = hevsim::vehicle::spec_of(*r.car);
+    CAPTURE(s.file);
+    CHECK(all_text(check_vehicle_spec(s, s.file)) == "");
+    ++checked;
+  }
+  CHECK(checked >= 600);
 }
 
 TEST_CASE("plausibility: no vehicle file in data/vehicles and no cycle in data/cycles warns") {

@@ -50,6 +50,35 @@ namespace cli_detail {
   if (s.empty() || ec != std::errc{} || end != last || !std::isfinite(v)) return std::nullopt;
   return v;
 }
+/// The index of the first byte of `s` that does not start or continue a
+/// well-formed UTF-8 sequence (RFC 3629: no overlong forms, no surrogates,
+/// nothing above U+10FFFF), or nothing if `s` is UTF-8. A --set value becomes
+/// a JSON string, which must be UTF-8.
+[[nodiscard]] inline std::optional<std::size_t> invalid_utf8_at(const std::string& s) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = byte(i);
+    std::size_t n = 0;           // continuation bytes
+    unsigned char lo = 0x80, hi = 0xBF;  // range of the first continuation byte
+    if (c < 0x80) n = 0;
+    else if (c >= 0xC2 && c <= 0xDF) n = 1;
+    else if (c == 0xE0) n = 2, lo = 0xA0;
+    else if (c >= 0xE1 && c <= 0xEC) n = 2;
+    else if (c == 0xED) n = 2, hi = 0x9F;  // not U+D800..U+DFFF
+    else if (c >= 0xEE && c <= 0xEF) n = 2;
+    else if (c == 0xF0) n = 3, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF3) n = 3;
+    else if (c == 0xF4) n = 3, hi = 0x8F;  // not above U+10FFFF
+    else return i;
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return i + k;
+      const unsigned char b = byte(i + k);
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return i + k;
+    }
+    i += n + 1;
+  }
+  return std::nullopt;
+}
 /// The whole of `s` as a count >= 1, or nothing.
 [[nodiscard]] inline std::optional<std::size_t> to_count(const std::string& s) {
   std::size_t n = 0;
@@ -127,8 +156,16 @@ namespace cli_detail {
 }
 
 /// One --set argument, "PATH=VALUES" (VALUES as parse_grid_values).
-/// @throws data_error naming the argument if there is no '=' or no path, or as parse_grid_values.
+/// @throws data_error naming the argument if it is not UTF-8 (it goes into
+/// JSON), if there is no '=' or no path, or as parse_grid_values.
 [[nodiscard]] inline grid_axis parse_set(const std::string& arg) {
+  if (const auto bad = cli_detail::invalid_utf8_at(arg)) {
+    // The valid part only: the rest cannot go into a message that may end up in JSON.
+    char hex[8] = "end";
+    if (*bad < arg.size()) std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(arg[*bad]));
+    throw data_error(hevsim::detail::concat("--set '", arg.substr(0, *bad), "...': not valid UTF-8 at byte ", *bad,
+                                            " (", hex, "); a value goes into the vehicle's JSON, which is UTF-8"));
+  }
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0)
     throw data_error(hevsim::detail::concat("--set '", arg, "': must be FIELD=VALUES (e.g. test_mass_kg=1200:1800:13)"));

@@ -6,11 +6,14 @@
 /// implausible value naming the likely mistake (km/h in an m/s column, W in a
 /// kW field, ...) and throw `data_error` where no road vehicle could have the
 /// value. The loaders do not call them (a valid file loads as before); the
-/// command line does, after loading, and prints each warning on stderr.
+/// command line does, after loading, and prints each warning on stderr; the
+/// Python module issues each as a `hevsim.InputWarning`. Both put them in
+/// `run_result::warnings`.
 ///
 /// Every bound below is a named constant with its physical reason or source;
 /// docs/design.md §8 lists them. None of the files in data/vehicles/ and
-/// data/cycles/ triggers any (tests/io/plausibility_test.cpp checks).
+/// data/cycles/, and none of the 607 cars of the EPA 2022 test list, triggers
+/// any (tests/io/plausibility_test.cpp checks).
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -22,6 +25,7 @@
 
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/error.hpp>
+#include <hevsim/core/units.hpp>
 #include <hevsim/vehicle/spec.hpp>
 
 namespace hevsim::io {
@@ -31,6 +35,9 @@ struct input_warning {
   std::string where;    ///< file (or cycle name) and field or column
   std::string message;  ///< the value, the bound and the likely mistake
 };
+
+/// The warning as results and records carry it: "WHERE: MESSAGE".
+[[nodiscard]] inline std::string to_string(const input_warning& w) { return w.where + ": " + w.message; }
 
 /// The bounds. `warn_*`: beyond it a value is implausible (a warning);
 /// `error_*`: beyond it no road vehicle has it (data_error).
@@ -126,6 +133,43 @@ inline constexpr double warn_c_lbf_per_mph2 = 0.3;
 /// 5 lbf/mph²: Cd·A ≈ 185 m², no road vehicle.
 inline constexpr double error_c_lbf_per_mph2 = 5.0;
 
+/// Specific power (rated power / displacement), kW/L. The 607 cars of the
+/// EPA 2022 test list (data/vehicles/epa_test_car_list_2022.csv) span 40
+/// (Atkinson hybrids) to 168 (Ferrari 296 GTB); a 1990s truck diesel is
+/// ~25, the most boosted road engines ~240 (Koenigsegg Jesko, 1 195 kW from
+/// 5.0 L) and Formula 1's 1.6 L V6 ~350. A slipped decimal in the
+/// displacement (0.2 for 2.0 L) multiplies it by 10.
+inline constexpr double warn_specific_power_min_kW_per_L = 10.0;
+inline constexpr double warn_specific_power_max_kW_per_L = 400.0;
+/// Gear ratios (input/output). Car first gears are 2.8 to 5.5 (four- to
+/// ten-speed boxes), heavy-truck first gears to ~15 (18-speed boxes);
+/// overdrive top gears go down to 0.48 (ZF 9HP).
+inline constexpr double warn_gear_ratio_max = 20.0;
+inline constexpr double warn_gear_ratio_min = 0.3;
+/// Final drive ratio: 1.56 to 6.39 over the EPA 2022 test list; battery
+/// EVs' single reductions 7 to 12 (Bolt 7.05, Leaf 8.19, Model 3 9.0);
+/// trucks' axles 3 to 7.
+inline constexpr double warn_final_drive_max = 20.0;
+inline constexpr double warn_final_drive_min = 1.0;
+/// Engine speed in top gear at 100 km/h, rpm: 1 075 (Lexus LC 500h) to
+/// 2 846 (Kia Niro PHEV) over the EPA 2022 test list (its N/V ratios).
+/// Below 700 rpm top gear is below idle at highway speed; small motorcycles
+/// turn about 9 000 at their top speed.
+inline constexpr double warn_top_gear_rpm_at_100kmh_min = 700.0;
+inline constexpr double warn_top_gear_rpm_at_100kmh_max = 10000.0;
+/// A pack's power over its energy (C-rate, 1/h): battery EVs' packs 2.7 to
+/// 5.5, hybrids' 18 to 47 in data/vehicles; power cells for hybrids are
+/// rated to about 50 C (the fastest ~100 C). Below 0.25 C a car's pack
+/// could not drive it (a 60 kWh pack of 15 kW).
+inline constexpr double warn_pack_c_rate_max = 150.0;
+inline constexpr double warn_pack_c_rate_min = 0.25;
+/// Road-load A over the test weight (A_lbf / weight in lbf: the rolling
+/// resistance coefficient the coast-down's constant term amounts to): 0.004
+/// (Jeep Cherokee FWD) to 0.019 (Bugatti Chiron Pur Sport) over the EPA 2022
+/// test list; tyres on asphalt reach 0.015, gravel 0.02. An A in newtons is
+/// 4.45 times the lbf figure (a car's 0.008 becomes 0.036).
+inline constexpr double warn_a_over_weight = 0.03;
+
 }  // namespace plausible
 
 namespace plausibility_detail {
@@ -139,10 +183,16 @@ namespace plausibility_detail {
                                                       : std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
 }
-/// A derived value, to 3 significant digits.
+/// A derived value, to 3 significant digits (plain digits: "25000", not "2.5e+04").
 [[nodiscard]] inline std::string approx(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
+  char buf[64];
+  const double m = std::abs(v);
+  if (std::isfinite(v) && m >= 1000.0 && m < 1e15) {
+    const double unit = std::pow(10.0, std::floor(std::log10(m)) - 2.0);
+    std::snprintf(buf, sizeof buf, "%.0f", std::round(v / unit) * unit);
+  } else {
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+  }
   return buf;
 }
 /// " unit", or nothing for a dimensionless value.
@@ -154,18 +204,20 @@ class checker {
   explicit checker(std::string source) : source_(std::move(source)) {}
 
   /// `value` above `warn` warns, above `error` (if > 0) throws; `what` is
-  /// the field or column, `mistake` the likely cause.
+  /// the field or column, `mistake` the likely cause. A value computed from
+  /// fields (`derived`) is written to 3 digits, a field's value exactly.
   void above(const std::string& what, double value, const char* unit, double warn, double error,
-             const std::string& mistake) {
-    const std::string u = with_unit(unit);
+             const std::string& mistake, bool derived = false) {
+    const std::string u = with_unit(unit), v = derived ? approx(value) : num(value);
     if (error > 0.0 && value > error)
-      throw data_error(source_ + ": " + what + " is " + num(value) + u + ", above " + num(error) + u +
+      throw data_error(source_ + ": " + what + " is " + v + u + ", above " + num(error) + u +
                        ", which no road vehicle has: " + mistake);
-    if (value > warn) add(what, num(value) + u + " is above " + num(warn) + u + " (implausible): " + mistake);
+    if (value > warn) add(what, v + u + " is above " + num(warn) + u + " (implausible): " + mistake);
   }
-  void below(const std::string& what, double value, const char* unit, double warn, const std::string& mistake) {
-    const std::string u = with_unit(unit);
-    if (value < warn) add(what, num(value) + u + " is below " + num(warn) + u + " (implausible): " + mistake);
+  void below(const std::string& what, double value, const char* unit, double warn, const std::string& mistake,
+             bool derived = false) {
+    const std::string u = with_unit(unit), v = derived ? approx(value) : num(value);
+    if (value < warn) add(what, v + u + " is below " + num(warn) + u + " (implausible): " + mistake);
   }
   void add(const std::string& what, std::string message) {
     out_.push_back({source_ + ": " + what, std::move(message)});
@@ -221,6 +273,51 @@ class checker {
   return ck.take();
 }
 
+namespace plausibility_detail {
+
+/// Gear and final-drive ratios, their order, and the engine speed they give
+/// in top gear at 100 km/h (where the file gives both).
+inline void check_driveline(checker& ck, const vehicle::vehicle_spec& s) {
+  using hevsim::detail::concat;
+  namespace p = plausible;
+  const auto& r = s.gearbox.ratios;
+  const bool cvt = s.gearbox.kind == vehicle::gearbox_kind::cvt;
+  for (std::size_t k = 0; k < r.size(); ++k) {
+    const std::string f = concat("field 'gearbox.ratios[", k, "]'");
+    ck.above(f, r[k], "", p::warn_gear_ratio_max, 0.0,
+             "an overall ratio (gear × final drive) in a gear field? (car first gears are 2.8 to 5.5, heavy trucks' ~15)");
+    ck.below(f, r[k], "", p::warn_gear_ratio_min,
+             "output/input instead of input/output? (overdrive top gears go down to about 0.5)");
+    // A stepped box's ratios fall from first gear to top (a cvt's two are
+    // checked by the loader).
+    if (!cvt && k > 0 && !(r[k] < r[k - 1]))
+      ck.add(f, concat(num(r[k]), " is not below gear ", k - 1, "'s ", num(r[k - 1]),
+                       " (implausible): ratios listed from top gear down, or a repeated gear? (first gear comes "
+                       "first, with the largest ratio)"));
+  }
+  if (s.final_drive.ratio) {
+    const double fd = *s.final_drive.ratio;
+    ck.above("field 'final_drive.ratio'", fd, "", p::warn_final_drive_max, 0.0,
+             "the whole reduction of gear and axle? (axles are 1.5 to 7, EVs' single reductions 7 to 12)");
+    ck.below("field 'final_drive.ratio'", fd, "", p::warn_final_drive_min,
+             "output/input instead of input/output? (axles are 1.5 to 7)");
+    if (s.engine && !r.empty() && s.wheel_radius_m > 0.0) {
+      const double top = r.back();
+      const double rpm = top * fd * (100.0 * units::kmh / s.wheel_radius_m) / units::rpm;
+      const std::string both =
+          "fields 'gearbox.ratios', 'final_drive.ratio' and 'wheel_radius_m' (engine speed in top gear at 100 km/h)";
+      const std::string why = concat("top gear ", num(top), " × final drive ", num(fd), " on a ",
+                                     num(s.wheel_radius_m), " m wheel (cars turn 1 100 to 2 900 rpm at 100 km/h): ");
+      ck.above(both, rpm, "rpm", p::warn_top_gear_rpm_at_100kmh_max, 0.0,
+               why + "ratios as overall ratios, or a wheel radius in a unit too small?", true);
+      ck.below(both, rpm, "rpm", p::warn_top_gear_rpm_at_100kmh_min,
+               why + "a wheel diameter in a radius field, or an inverted ratio?", true);
+    }
+  }
+}
+
+}  // namespace plausibility_detail
+
 /// Checks a vehicle spec's values against the `plausible` bounds; `file`
 /// starts each warning's `where` (then "field 'NAME'").
 /// @throws data_error naming the file, field, value, bound and likely mistake
@@ -261,13 +358,28 @@ class checker {
     ck.above(field("road_load.C_lbf_per_mph2"), r->c_lbf_per_mph2, "lbf/mph²", p::warn_c_lbf_per_mph2,
              p::error_c_lbf_per_mph2,
              "N/(m/s)² or N/(km/h)² in an lbf/mph² field? (cars are 0.015 to 0.03, class-8 trucks 0.1 to 0.22)");
+    // The constant term is rolling resistance: a fraction of the weight.
+    const double a_over_weight = r->a_lbf / (s.test_mass_kg / units::lb);
+    ck.above("fields 'road_load.A_lbf' and 'test_mass_kg' (A over the weight in lbf)", a_over_weight, "",
+             p::warn_a_over_weight, 0.0,
+             "A in N in an lbf field, or the mass in lb? (A is 0.004 to 0.02 of the weight over the EPA 2022 list)",
+             true);
   }
   if (const auto& e = s.engine) {
     ck.above(field("engine.rated_power_kW"), e->rated_power_kW, "kW", p::warn_power_kW, p::error_power_kW, w_in_kw);
     ck.below(field("engine.rated_power_kW"), e->rated_power_kW, "kW", p::warn_power_min_kW, mw_in_kw);
-    if (e->displacement_L)
+    if (e->displacement_L) {
       ck.above(field("engine.displacement_L"), *e->displacement_L, "L", p::warn_displacement_L,
                p::error_displacement_L, "cc in an L field? (car engines are 0.6 to 8 L, truck engines to 16 L)");
+      const double kw_per_l = e->rated_power_kW / *e->displacement_L;
+      const std::string both = "fields 'engine.rated_power_kW' and 'engine.displacement_L'";
+      ck.above(both, kw_per_l, "kW/L", p::warn_specific_power_max_kW_per_L, 0.0,
+               "a slipped decimal in the displacement (0.2 for 2.0 L), or power in W? (road engines make 25 to "
+               "240 kW/L)",
+               true);
+      ck.below(both, kw_per_l, "kW/L", p::warn_specific_power_min_kW_per_L,
+               "a displacement in dL or cubic inches, or power in MW? (road engines make 25 to 240 kW/L)", true);
+    }
     if (e->idle_rpm) {
       ck.above(field("engine.idle_rpm"), *e->idle_rpm, "rpm", p::warn_idle_max_rpm, 0.0,
                "not an idle speed? (engines idle at 500 to 1 000 rpm)");
@@ -275,6 +387,7 @@ class checker {
                "rad/s or rev/s in an rpm field? (engines idle at 500 to 1 000 rpm)");
     }
   }
+  plausibility_detail::check_driveline(ck, s);
   if (const auto& m = s.motor) {
     ck.above(field("motor.rated_power_kW"), m->rated_power_kW, "kW", p::warn_power_kW, p::error_power_kW, w_in_kw);
     ck.below(field("motor.rated_power_kW"), m->rated_power_kW, "kW", p::warn_power_min_kW, mw_in_kw);
@@ -288,8 +401,16 @@ class checker {
   if (const auto& b = s.battery) {
     ck.above(field("battery.energy_kWh"), b->energy_kWh, "kWh", p::warn_battery_kWh, p::error_battery_kWh,
              "Wh in a kWh field? (car packs are 1 to 200 kWh)");
-    if (b->max_power_kW)
+    if (b->max_power_kW) {
       ck.above(field("battery.max_power_kW"), *b->max_power_kW, "kW", p::warn_power_kW, p::error_power_kW, w_in_kw);
+      ck.below(field("battery.max_power_kW"), *b->max_power_kW, "kW", p::warn_power_min_kW, mw_in_kw);
+      const double c_rate = *b->max_power_kW / b->energy_kWh;
+      const std::string both = "fields 'battery.max_power_kW' and 'battery.energy_kWh'";
+      ck.above(both, c_rate, "C", p::warn_pack_c_rate_max, 0.0,
+               "power in W, or energy in MWh? (power over energy: EV packs 2 to 6 C, hybrid packs 15 to 50 C)", true);
+      ck.below(both, c_rate, "C", p::warn_pack_c_rate_min,
+               "one module's power for the pack's? (power over energy: EV packs 2 to 6 C)", true);
+    }
     if (b->nominal_voltage_V)
       ck.above(field("battery.nominal_voltage_V"), *b->nominal_voltage_V, "V", p::warn_voltage_V, 0.0,
                "mV in a V field? (packs are 12 to 1 000 V)");

@@ -2,7 +2,8 @@
 /// @file
 /// Runs as records: `run_record` (the examples' and `hevsim run`'s --json
 /// record) and its parts (`ledger_record`, `limits_record`, ...),
-/// `figures_record`, the sweep CSV (`csv_header`, `csv_row`, `csv_field`,
+/// `figures_record`, a label's records (`add_label_records`,
+/// `soc_correction_record`), the sweep CSV (`csv_header`, `csv_row`, `csv_field`,
 /// `csv_number`, `csv_value`) and `terminal_progress` (a progress bar on stderr).
 #include <nlohmann/json.hpp>
 
@@ -17,8 +18,10 @@
 #include <hevsim/core/ledger.hpp>
 #include <hevsim/core/recorder.hpp>
 #include <hevsim/core/results.hpp>
+#include <hevsim/core/soc_correction.hpp>
 #include <hevsim/io/grid.hpp>
 #include <hevsim/io/run_verdict.hpp>
+#include <hevsim/vehicle/label.hpp>
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <unistd.h>
@@ -173,6 +176,33 @@ namespace hevsim::io {
   std::string failed;
   for (const auto& s : limit_failures(r)) failed += (failed.empty() ? "" : "; ") + s;
   return row + "," + csv_field(failed);
+}
+
+/// A label's figures: {"city", "highway", "combined"}.
+[[nodiscard]] inline nlohmann::json label_figures_record(const label::figures& f) {
+  return {{"city", f.city}, {"highway", f.highway}, {"combined", f.combined}};
+}
+
+/// Adds a label's figure sets to `j`: a battery EV's `unadjusted_kWh_per_mi`,
+/// `label_kWh_per_mi` and `label_mpge`, or a fuel car's `unadjusted_mpg`,
+/// `epa2008_mpg` and `epa1985_mpg` (as the label example and `hevsim label`
+/// write them).
+inline void add_label_records(nlohmann::json& j, bool electric, const label::fuel_label& fuel,
+                              const label::electric_label& ev) {
+  if (electric) {
+    j["unadjusted_kWh_per_mi"] = label_figures_record(ev.unadjusted_kWh_per_mi);
+    j["label_kWh_per_mi"] = label_figures_record(ev.label_kWh_per_mi);
+    j["label_mpge"] = label_figures_record(ev.label_mpge);
+  } else {
+    j["unadjusted_mpg"] = label_figures_record(fuel.unadjusted);
+    j["epa2008_mpg"] = label_figures_record(fuel.epa2008);
+    j["epa1985_mpg"] = label_figures_record(fuel.epa1985);
+  }
+}
+
+/// A SoC correction: each run's ΔSoC, whether ΔSoC = 0 lies between them, and whether it is valid.
+[[nodiscard]] inline nlohmann::json soc_correction_record(const linear_soc_result& s) {
+  return {{"delta_soc_runs", {s.a.delta_soc(), s.b.delta_soc()}}, {"interpolated", s.interpolated}, {"valid", s.valid}};
 }
 
 }  // namespace hevsim::io

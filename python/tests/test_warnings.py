@@ -1,0 +1,76 @@
+"""Implausible inputs (io/plausibility.hpp) arrive as hevsim.InputWarning when a
+vehicle or cycle is loaded, and in every Result's .warnings; impossible ones
+as DataError. The bounds are the library's; the values here are chosen by
+hand to sit beyond them."""
+
+import json
+import os
+import pickle
+import warnings
+
+import numpy as np
+import pytest
+
+import hevsim
+from conftest import DATA_DIR
+
+CAR = os.path.join(DATA_DIR, "vehicles", "2016_toyota_corolla_4cyl_2wd.json")
+
+
+def _watts_spec():
+    with open(CAR) as f:
+        spec = json.load(f)
+    spec["engine"]["rated_power_kW"] = 100000.0  # 100 kW written in W
+    return spec
+
+
+def _udds_times(factor):
+    udds = hevsim.load_cycle("udds")
+    return hevsim.Cycle(f"udds_x{factor}", np.asarray(udds.speed_mps) * factor, dt_s=udds.dt_s)
+
+
+def test_input_warning_is_a_user_warning():
+    assert issubclass(hevsim.InputWarning, UserWarning)
+
+
+def test_watts_in_a_kw_field_warns_on_load_and_in_the_result():
+    with pytest.warns(hevsim.InputWarning,
+                      match=r"<dict 2016_toyota_corolla_4cyl_2wd>: field 'engine.rated_power_kW': "
+                            r"100000 kW is above 1500 kW .*W in a kW field"):
+        car = hevsim.vehicle_from_dict(_watts_spec())
+    assert len(car.warnings) == 1
+    r = hevsim.simulate(car, "udds")
+    assert r.warnings == car.warnings
+    assert r.record()["warnings"] == car.warnings
+    assert pickle.loads(pickle.dumps(r)).warnings == car.warnings
+
+
+def test_a_cycle_in_kmh_warns_and_ten_times_it_is_refused():
+    # The UDDS peaks at 25.3 m/s (91.2 km/h): as km/h in an m/s column it
+    # reads 91.2 m/s, above the 70 m/s bound; times 36 it is 912 m/s, above
+    # the 150 m/s no road vehicle reaches.
+    kmh = _udds_times(3.6)
+    assert len(kmh.warnings) == 1
+    assert "column speed_mps" in kmh.warnings[0] and "km/h or mph in an m/s column" in kmh.warnings[0]
+    with pytest.raises(hevsim.DataError, match=r"udds_x36\.0: column speed_mps .* above 150 m/s"):
+        _udds_times(36.0)
+    # A run carries the vehicle's warnings, then the cycle's.
+    with pytest.warns(hevsim.InputWarning):
+        car = hevsim.vehicle_from_dict(_watts_spec())
+    r = hevsim.simulate(car, kmh)
+    assert r.warnings == car.warnings + kmh.warnings
+
+
+def test_sweep_results_carry_their_own_warnings():
+    with pytest.warns(hevsim.InputWarning):
+        rs = hevsim.sweep([_watts_spec(), CAR], ["udds", "hwfet"], threads=2)
+    assert [len(r.warnings) for r in rs] == [1, 1, 0, 0]
+
+
+def test_no_vehicle_file_in_data_warns(vehicle_files):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", hevsim.InputWarning)
+        for f in vehicle_files:
+            assert hevsim.load_vehicle(f).warnings == [], f
+        for name in ("udds", "hwfet", "us06", "ftp75"):
+            assert hevsim.load_cycle(name).warnings == [], name

@@ -84,3 +84,12 @@ if(TARGET hevsim_cli)
   set_tests_properties(readme.quick_start PROPERTIES TIMEOUT 300 LABELS python
     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# The notebook-style example, run as a user runs it (matplotlib, Agg): it
+# must write its PNG.
+add_test(NAME python.example_plot_trace
+  COMMAND "${CMAKE_COMMAND}" -E env "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}" PYTHONDONTWRITEBYTECODE=1
+    "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/examples/plot_trace.py" 2016_toyota_prius_two_fwd
+    "${CMAKE_CURRENT_BINARY_DIR}/plot_trace.png")
+set_tests_properties(python.example_plot_trace PROPERTIES TIMEOUT 120 LABELS python
+  PASS_REGULAR_EXPRESSION "wrote .*plot_trace.png")

@@ -5,8 +5,9 @@
 // why. A parsed sweep's --set values are then read as `hevsim sweep` reads
 // them (io::parse_sets, io::grid_size) and, for grids of up to 16 points,
 // set into a vehicle file's JSON point by point and parsed as a vehicle
-// (dotted paths, index ranges, value kinds). Nothing is simulated or
-// written; no file named by the input is opened (the vehicle is a fixed one).
+// (dotted paths, index ranges, value kinds) and checked for plausibility.
+// Nothing is simulated or written; no file named by the input is opened (the
+// vehicle is a fixed one).
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -25,10 +26,18 @@
 
 namespace {
 
-/// The base for --set: a conventional car with a gearbox and final drive given.
+/// The base for --set: a conventional car of data/vehicles/, given the
+/// fields the plausibility checks compare (gear ratios, final drive,
+/// displacement), so that a grid can reach them and index into the ratios.
 const nlohmann::json& base_vehicle() {
-  static const nlohmann::json j =
-      hevsim::io::read_vehicle_json(std::string(HEVSIM_DATA_DIR) + "/vehicles/2016_toyota_corolla_4cyl_2wd.json");
+  static const nlohmann::json j = [] {
+    nlohmann::json v =
+        hevsim::io::read_vehicle_json(std::string(HEVSIM_DATA_DIR) + "/vehicles/2016_toyota_corolla_4cyl_2wd.json");
+    v["gearbox"]["ratios"] = {3.5, 2.0, 1.4, 1.0, 0.75};
+    v["final_drive"]["ratio"] = 3.9;
+    v["engine"]["displacement_L"] = 1.8;
+    return v;
+  }();
   return j;
 }
 

@@ -2,6 +2,10 @@
 # installed into the install's bindir beside the library and data/.
 
 include(${PROJECT_SOURCE_DIR}/cmake/HevsimCli11.cmake)
+if(NOT HEVSIM_CLI11)
+  message(FATAL_ERROR "the hevsim command line needs CLI11 (Debian libcli11-dev; scripts/deps installs it), "
+    "or configure with -DHEVSIM_BUILD_CLI=OFF")
+endif()
 
 add_executable(hevsim_cli main.cpp app.cpp)
 set_target_properties(hevsim_cli PROPERTIES OUTPUT_NAME hevsim)

@@ -229,7 +229,9 @@ void print_run_table(std::ostream& os, const vehicle_input& v, const std::vector
 void write_json(const std::string& path, const nlohmann::json& records) {
   std::ofstream f(path);
   if (!f) throw data_error(concat(path, ": cannot write (--json)"));
-  f << records.dump(2) << "\n";
+  // A name that is not UTF-8 (a file name can be any bytes) is written with
+  // U+FFFD in its place rather than failing the whole record.
+  f << records.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   if (!f) throw data_error(concat(path, ": write failed (--json)"));
 }
 
@@ -417,17 +419,9 @@ int cmd_sweep(const sweep_args& a) {
                                  [&](std::size_t, const auto&, const nlohmann::json& j, const std::string& name) {
                                    specs.push_back(hevsim::io::parse_vehicle(j, name));
                                  });
-  // Implausible values, each said once (not once per point): a point's
-  // warning names the point (its file name has the --set values).
-  {
-    std::vector<hevsim::io::input_warning> all;
-    for (const auto& s : specs)
-      for (auto& w : hevsim::io::check_vehicle_spec(s, s.file))
-        if (std::none_of(all.begin(), all.end(),
-                         [&](const auto& x) { return x.where == w.where && x.message == w.message; }))
-          all.push_back(std::move(w));
-    (void)report_warnings(all);
-  }
+  // Implausible values, once per point (not once per cycle run): a point's
+  // warning names it (its file name has the --set values).
+  for (const auto& s : specs) (void)report_warnings(hevsim::io::check_vehicle_spec(s, s.file));
 
   // Written to FILE.tmp and renamed when every row is written: a failed
   // sweep leaves FILE as it was.

@@ -49,7 +49,8 @@ struct command {
 /// Parses the arguments (argv[0] is the program). Returns the command, or
 /// the exit code where parsing ends the program: exit_ok after --help or
 /// --version (printed on `out`), exit_bad_input for a bad command line
-/// (CLI11's message on `err`). Touches no file.
+/// (CLI11's message on `err`). Opens no file (it reads only where the
+/// program runs from, for the --help text on data/).
 [[nodiscard]] std::variant<command, int> parse(int argc, const char* const* argv, std::ostream& out,
                                                std::ostream& err);
 

@@ -25,9 +25,10 @@
 
 namespace report {
 
-/// data/ of the source tree (compiled in), unless HEVSIM_DATA says otherwise.
+/// data/ of the source tree (compiled in), unless the environment variable
+/// HEVSIM_DATA_DIR names another (as for the command line and Python).
 inline std::string data_dir() {
-  if (const char* env = std::getenv("HEVSIM_DATA")) return env;
+  if (const char* env = std::getenv("HEVSIM_DATA_DIR"); env && *env) return env;
 #ifdef HEVSIM_DATA_DIR
   return HEVSIM_DATA_DIR;
 #else

@@ -13,6 +13,7 @@ The C++ work runs in the compiled module ``_hevsim`` with the GIL released;
 
 import json
 import os
+import sys
 import warnings as _warnings
 
 from . import _hevsim, _paths
@@ -27,16 +28,37 @@ __all__ = [
 class InputWarning(UserWarning):
     """A value that loads but is implausible for its units (a cycle in km/h
     in an m/s column, an engine of 100 000 kW): "WHERE: MESSAGE", as the
-    command line prints it. Issued once when a vehicle or cycle is loaded;
+    command line prints it. Issued once when a vehicle or cycle is loaded or made;
     every Result also lists its vehicle's and cycle's in .warnings. Values no
-    vehicle could have raise DataError instead."""
+    vehicle could have raise DataError instead. (A cycle's WHERE is its name:
+    the file's stem for a path, where the command line prints the argument.)"""
+
+
+_PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
 
 
 def _warned(item):
-    # stacklevel 3: the user's call of load_vehicle / load_cycle / simulate.
-    for w in item.warnings:
-        _warnings.warn(w, InputWarning, stacklevel=3)
+    """Issues item's warnings as InputWarnings attributed to the first caller
+    outside this package (the user's load_vehicle, simulate, sweep, Cycle...)."""
+    if item.warnings:
+        level, frame = 2, sys._getframe(1)
+        while frame is not None and os.path.dirname(os.path.abspath(frame.f_code.co_filename)) == _PACKAGE_DIR:
+            frame, level = frame.f_back, level + 1
+        for w in item.warnings:
+            _warnings.warn(w, InputWarning, stacklevel=level)
     return item
+
+
+_cycle_init = Cycle.__init__
+
+
+def _cycle_init_warned(self, *args, **kwargs):
+    _cycle_init(self, *args, **kwargs)
+    _warned(self)
+
+
+_cycle_init_warned.__doc__ = _cycle_init.__doc__
+Cycle.__init__ = _cycle_init_warned  # a Cycle made from arrays warns as a loaded one does
 
 
 def _own_data_dir():

@@ -200,8 +200,11 @@ py::tuple result_state(const py_result& r) {
                         r.run.warnings);
 }
 
+/// From result_state: version 2, or version 1 (8 items, before warnings: none).
 py_result result_of_state(const py::tuple& s) {
-  if (s.size() != 9 || s[0].cast<int>() != 2) throw std::runtime_error("hevsim.Result: unknown pickle state");
+  const int version = s.size() > 0 ? s[0].cast<int>() : 0;
+  if (!((version == 2 && s.size() == 9) || (version == 1 && s.size() == 8)))
+    throw std::runtime_error("hevsim.Result: unknown pickle state (from another version of hevsim?)");
   py_result r;
   const auto fixed = s[1].cast<py::list>();
   std::size_t n = 0, i = 0;
@@ -229,7 +232,7 @@ py_result result_of_state(const py::tuple& s) {
     std::memcpy(t->values.data(), bytes.data(), t->values.size() * sizeof(double));
     r.trace = std::move(t);
   }
-  r.run.warnings = s[8].cast<std::vector<std::string>>();
+  if (version == 2) r.run.warnings = s[8].cast<std::vector<std::string>>();
   return r;
 }
 
@@ -259,7 +262,10 @@ py::object to_python(const nlohmann::json& j) {
 
 py::object optional_value(const std::optional<double>& v) { return v ? py::cast(*v) : py::none(); }
 
-py::object json_to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+py::object json_to_python(const nlohmann::json& j) {
+  // A name that is not UTF-8 comes back with U+FFFD in its place, not as an error.
+  return py::module_::import("json").attr("loads")(j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+}
 
 /// The run as the command line's --json record (run_record with its figures and verdict).
 nlohmann::json record_of(const py_result& r) {
@@ -488,11 +494,13 @@ PYBIND11_MODULE(_hevsim, m) {
                              })
       .def("record", [](const py_result& r) { return json_to_python(record_of(r)); },
            "The run as a dict in the shape of `hevsim run --json`")
-      // Equal runs: every number and name of the run, exactly; the trace (a view of the same run) is not compared.
+      // Equal runs: every number and name of the run, exactly, and its warnings; the trace (a view of the
+      // same run) is not compared.
       .def("__eq__",
            [](const py_result& a, const py_result& b) {
              const py::tuple sa = result_state(a), sb = result_state(b);
-             return py::tuple(sa[py::slice(0, 7, 1)]).equal(py::tuple(sb[py::slice(0, 7, 1)]));
+             return py::tuple(sa[py::slice(0, 7, 1)]).equal(py::tuple(sb[py::slice(0, 7, 1)])) &&
+                    a.run.warnings == b.run.warnings;
            })
       .def("__repr__",
            [](const py_result& r) {

@@ -49,7 +49,9 @@ def test_a_cycle_in_kmh_warns_and_ten_times_it_is_refused():
     # The UDDS peaks at 25.3 m/s (91.2 km/h): as km/h in an m/s column it
     # reads 91.2 m/s, above the 70 m/s bound; times 36 it is 912 m/s, above
     # the 150 m/s no road vehicle reaches.
-    kmh = _udds_times(3.6)
+    with pytest.warns(hevsim.InputWarning, match="km/h or mph in an m/s column") as made:
+        kmh = _udds_times(3.6)
+    assert made[0].filename == __file__  # attributed to the caller, not to hevsim's own code
     assert len(kmh.warnings) == 1
     assert "column speed_mps" in kmh.warnings[0] and "km/h or mph in an m/s column" in kmh.warnings[0]
     with pytest.raises(hevsim.DataError, match=r"udds_x36\.0: column speed_mps .* above 150 m/s"):
@@ -74,3 +76,21 @@ def test_no_vehicle_file_in_data_warns(vehicle_files):
             assert hevsim.load_vehicle(f).warnings == [], f
         for name in ("udds", "hwfet", "us06", "ftp75"):
             assert hevsim.load_cycle(name).warnings == [], name
+
+
+def test_warnings_point_at_the_callers_line():
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always", hevsim.InputWarning)
+        hevsim.simulate(_watts_spec(), "udds")      # through load_vehicle and vehicle_from_dict
+        hevsim.sweep([_watts_spec()], ["udds"])     # through _sweep
+    assert len(seen) == 2
+    assert all(w.filename == __file__ for w in seen), [w.filename for w in seen]
+
+
+def test_a_result_pickled_before_warnings_loads_with_none():
+    r = hevsim.simulate(CAR, "udds")
+    state = r.__getstate__()
+    assert state[0] == 2 and len(state) == 9
+    old = hevsim.Result.__new__(hevsim.Result)
+    old.__setstate__((1,) + tuple(state[1:8]))  # the version-1 layout: no warnings item
+    assert old == r and old.warnings == []

@@ -87,9 +87,10 @@ TEST_CASE("cli_support: a --set that is not UTF-8 is a data_error naming the byt
   // RFC 3629 by hand: an overlong '/', a surrogate, a code point above
   // U+10FFFF and a sequence cut short are refused ...
   CHECK(contains(data_error_message([] { (void)parse_set("name=\xC0\xAF"); }), "at byte 5 (0xC0)"));
-  CHECK(contains(data_error_message([] { (void)parse_set("name=\xED\xA0\x80"); }), "at byte 6 (0xA0)"));
+  const std::string surrogate = data_error_message([] { (void)parse_set("name=\xED\xA0\x80"); });
+  CHECK(contains(surrogate, "--set 'name=...': not valid UTF-8 at byte 6 (0xA0)"));  // the prefix stops before 0xED
   CHECK(contains(data_error_message([] { (void)parse_set("name=\xF4\x90\x80\x80"); }), "at byte 6 (0x90)"));
-  CHECK(contains(data_error_message([] { (void)parse_set("name=\xE2\x82"); }), "at byte 7 (end)"));
+  CHECK(contains(data_error_message([] { (void)parse_set("name=ok\xE2\x82"); }), "--set 'name=ok...': not valid UTF-8 at byte 9 (end)"));
   // ... and two-, three- and four-byte characters are read as they are.
   CHECK(parse_set("name=R\xC3\xA9sum\xC3\xA9,\xE2\x82\xAC,\xF0\x9F\x9A\x97").values ==
         std::vector<nlohmann::json>{"R\xC3\xA9sum\xC3\xA9", "\xE2\x82\xAC", "\xF0\x9F\x9A\x97"});

@@ -170,7 +170,7 @@ TEST_CASE("check_vehicle_spec: gear order, ratio ranges and the engine speed in 
   text = all_text(check_vehicle_spec(s, "car.json"));
   CHECK(contains(text, "field 'final_drive.ratio'"));
   CHECK(contains(text, "165 rpm is below 700 rpm"));
-  CHECK(contains(text, "inverted ratio"));
+  CHECK(contains(text, "ratio inverted"));
 }
 
 TEST_CASE("check_vehicle_spec: a pack's power over its energy, and A over the weight") {

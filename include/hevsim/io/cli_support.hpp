@@ -6,7 +6,7 @@
 ///
 /// - <hevsim/io/grid.hpp>: `--set` grids over a vehicle file and the dotted-path setter;
 /// - <hevsim/io/data_paths.hpp>: cycles and vehicles by file or name under data/,
-///   `read_vehicle_json`, `trace_file_name`;
+///   `trace_file_name`, and (from <hevsim/io/vehicle_json.hpp>) `read_vehicle_json`;
 /// - <hevsim/io/run_verdict.hpp>: `cycle_figures_of`, `limit_failures` (the
 ///   definition exit code 1 uses), `limits_hit`;
 /// - <hevsim/io/run_records.hpp>: `run_record` (the examples' `--json`

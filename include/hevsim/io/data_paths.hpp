@@ -2,15 +2,13 @@
 /// @file
 /// Files and names of the front ends (the `hevsim` command line, the Python
 /// module): `resolve_cycle` and `resolve_vehicle_path` (a file, or a name under
-/// data/), `cycle_names`, `read_vehicle_json` (a vehicle file as JSON, with the
-/// loader's messages) and `trace_file_name` (a safe file name for a run's trace).
+/// data/), `cycle_names` and `trace_file_name` (a safe file name for a run's
+/// trace); through <hevsim/io/vehicle_json.hpp>, `read_vehicle_json` (a vehicle
+/// file as JSON, with the loader's messages).
 ///
 /// Every error is a `data_error` naming the file.
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -18,6 +16,7 @@
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/error.hpp>
 #include <hevsim/io/cycle_io.hpp>
+#include <hevsim/io/vehicle_json.hpp>
 
 namespace hevsim::io {
 
@@ -75,20 +74,6 @@ namespace hevsim::io {
   if (fs::is_regular_file(arg, ec) || arg.find('/') != std::string::npos) return arg;
   const fs::path file = fs::path(data_dir) / "vehicles" / (arg + ".json");
   return fs::is_regular_file(file, ec) ? file.string() : arg;
-}
-
-/// A vehicle file's JSON, as io::load_vehicle reads it (parse_vehicle then
-/// gives the spec; a --set grid changes the JSON first).
-/// @throws data_error "FILE: cannot open file" or "FILE: not valid JSON: ...".
-[[nodiscard]] inline nlohmann::json read_vehicle_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw data_error(hevsim::detail::concat(path, ": cannot open file"));
-  reject_utf8_bom(in, path);
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw data_error(hevsim::detail::concat(path, ": not valid JSON: ", e.what()));
-  }
 }
 
 /// The file name of a run's trace, VEHICLE_CYCLE_VARIANT.csv as the examples

@@ -50,15 +50,20 @@ namespace cli_detail {
   if (s.empty() || ec != std::errc{} || end != last || !std::isfinite(v)) return std::nullopt;
   return v;
 }
-/// The index of the first byte of `s` that does not start or continue a
-/// well-formed UTF-8 sequence (RFC 3629: no overlong forms, no surrogates,
-/// nothing above U+10FFFF), or nothing if `s` is UTF-8. A --set value becomes
-/// a JSON string, which must be UTF-8.
-[[nodiscard]] inline std::optional<std::size_t> invalid_utf8_at(const std::string& s) {
+/// Where a string stops being UTF-8: the first byte of the broken sequence
+/// (`sequence`; everything before it is UTF-8) and the byte at fault
+/// (`byte`, == the string's size for a sequence cut short at its end).
+struct utf8_error {
+  std::size_t sequence = 0, byte = 0;
+};
+/// The first place where `s` is not well-formed UTF-8 (RFC 3629: no overlong
+/// forms, no surrogates, nothing above U+10FFFF), or nothing if it is. A
+/// --set value becomes a JSON string, which must be UTF-8.
+[[nodiscard]] inline std::optional<utf8_error> invalid_utf8(const std::string& s) {
   const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(s[i]); };
   for (std::size_t i = 0; i < s.size();) {
     const unsigned char c = byte(i);
-    std::size_t n = 0;           // continuation bytes
+    std::size_t n = 0;                   // continuation bytes
     unsigned char lo = 0x80, hi = 0xBF;  // range of the first continuation byte
     if (c < 0x80) n = 0;
     else if (c >= 0xC2 && c <= 0xDF) n = 1;
@@ -69,11 +74,11 @@ namespace cli_detail {
     else if (c == 0xF0) n = 3, lo = 0x90;
     else if (c >= 0xF1 && c <= 0xF3) n = 3;
     else if (c == 0xF4) n = 3, hi = 0x8F;  // not above U+10FFFF
-    else return i;
+    else return utf8_error{i, i};
     for (std::size_t k = 1; k <= n; ++k) {
-      if (i + k >= s.size()) return i + k;
+      if (i + k >= s.size()) return utf8_error{i, i + k};
       const unsigned char b = byte(i + k);
-      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return i + k;
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return utf8_error{i, i + k};
     }
     i += n + 1;
   }
@@ -159,12 +164,12 @@ namespace cli_detail {
 /// @throws data_error naming the argument if it is not UTF-8 (it goes into
 /// JSON), if there is no '=' or no path, or as parse_grid_values.
 [[nodiscard]] inline grid_axis parse_set(const std::string& arg) {
-  if (const auto bad = cli_detail::invalid_utf8_at(arg)) {
-    // The valid part only: the rest cannot go into a message that may end up in JSON.
+  if (const auto bad = cli_detail::invalid_utf8(arg)) {
+    // Only the part before the broken sequence: the message may end up in JSON.
     char hex[8] = "end";
-    if (*bad < arg.size()) std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(arg[*bad]));
-    throw data_error(hevsim::detail::concat("--set '", arg.substr(0, *bad), "...': not valid UTF-8 at byte ", *bad,
-                                            " (", hex, "); a value goes into the vehicle's JSON, which is UTF-8"));
+    if (bad->byte < arg.size()) std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(arg[bad->byte]));
+    throw data_error(hevsim::detail::concat("--set '", arg.substr(0, bad->sequence), "...': not valid UTF-8 at byte ",
+                                            bad->byte, " (", hex, "); a value goes into the vehicle's JSON, which is UTF-8"));
   }
   const auto eq = arg.find('=');
   if (eq == std::string::npos || eq == 0)

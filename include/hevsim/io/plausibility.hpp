@@ -187,7 +187,7 @@ namespace plausibility_detail {
 [[nodiscard]] inline std::string approx(double v) {
   char buf[64];
   const double m = std::abs(v);
-  if (std::isfinite(v) && m >= 1000.0 && m < 1e15) {
+  if (std::isfinite(v) && m >= 999.5 && m < 1e15) {  // 999.5 rounds to 1000, not 1e+03
     const double unit = std::pow(10.0, std::floor(std::log10(m)) - 2.0);
     std::snprintf(buf, sizeof buf, "%.0f", std::round(v / unit) * unit);
   } else {
@@ -301,7 +301,9 @@ inline void check_driveline(checker& ck, const vehicle::vehicle_spec& s) {
              "the whole reduction of gear and axle? (axles are 1.5 to 7, EVs' single reductions 7 to 12)");
     ck.below("field 'final_drive.ratio'", fd, "", p::warn_final_drive_min,
              "output/input instead of input/output? (axles are 1.5 to 7)");
-    if (s.engine && !r.empty() && s.wheel_radius_m > 0.0) {
+    // Not for a power split, whose planetary sets the engine speed.
+    const bool geared = s.arch == vehicle::architecture::conventional || s.arch == vehicle::architecture::parallel_hybrid;
+    if (geared && s.engine && !r.empty() && s.wheel_radius_m > 0.0) {
       const double top = r.back();
       const double rpm = top * fd * (100.0 * units::kmh / s.wheel_radius_m) / units::rpm;
       const std::string both =
@@ -309,9 +311,9 @@ inline void check_driveline(checker& ck, const vehicle::vehicle_spec& s) {
       const std::string why = concat("top gear ", num(top), " × final drive ", num(fd), " on a ",
                                      num(s.wheel_radius_m), " m wheel (cars turn 1 100 to 2 900 rpm at 100 km/h): ");
       ck.above(both, rpm, "rpm", p::warn_top_gear_rpm_at_100kmh_max, 0.0,
-               why + "ratios as overall ratios, or a wheel radius in a unit too small?", true);
+               why + "ratios given as overall ratios (gear × final drive)?", true);
       ck.below(both, rpm, "rpm", p::warn_top_gear_rpm_at_100kmh_min,
-               why + "a wheel diameter in a radius field, or an inverted ratio?", true);
+               why + "a ratio inverted (output/input)?", true);
     }
   }
 }
@@ -362,7 +364,7 @@ inline void check_driveline(checker& ck, const vehicle::vehicle_spec& s) {
     const double a_over_weight = r->a_lbf / (s.test_mass_kg / units::lb);
     ck.above("fields 'road_load.A_lbf' and 'test_mass_kg' (A over the weight in lbf)", a_over_weight, "",
              p::warn_a_over_weight, 0.0,
-             "A in N in an lbf field, or the mass in lb? (A is 0.004 to 0.02 of the weight over the EPA 2022 list)",
+             "A in N in an lbf field, or the mass in tonnes? (A is 0.004 to 0.02 of the weight over the EPA 2022 list)",
              true);
   }
   if (const auto& e = s.engine) {

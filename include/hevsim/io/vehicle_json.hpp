@@ -279,19 +279,24 @@ class strict_object {
   return s;
 }
 
-/// Loads a vehicle file.
-/// @throws data_error as parse_vehicle, or if the file cannot be read or is not JSON.
-[[nodiscard]] inline vehicle::vehicle_spec load_vehicle(const std::string& path) {
+/// A vehicle file's JSON, as load_vehicle reads it (parse_vehicle then gives
+/// the spec; the front ends' --set grids change the JSON first).
+/// @throws data_error "FILE: cannot open file" or "FILE: not valid JSON: ...".
+[[nodiscard]] inline nlohmann::json read_vehicle_json(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw data_error(hevsim::detail::concat(path, ": cannot open file"));
   reject_utf8_bom(in, path);
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
     throw data_error(hevsim::detail::concat(path, ": not valid JSON: ", e.what()));
   }
-  return parse_vehicle(j, path);
+}
+
+/// Loads a vehicle file: read_vehicle_json, then parse_vehicle.
+/// @throws data_error as parse_vehicle, or if the file cannot be read or is not JSON.
+[[nodiscard]] inline vehicle::vehicle_spec load_vehicle(const std::string& path) {
+  return parse_vehicle(read_vehicle_json(path), path);
 }
 
 }  // namespace hevsim::io

@@ -152,11 +152,8 @@ std::string sci(double v) {
 /// "warning: WHERE: MESSAGE" when found, and kept as "WHERE: MESSAGE" for
 /// the --json records.
 std::vector<std::string> report_warnings(const std::vector<hevsim::io::input_warning>& ws) {
-  std::vector<std::string> out;
-  for (const auto& w : ws) {
-    out.push_back(hevsim::io::to_string(w));
-    std::cerr << "warning: " << out.back() << "\n";
-  }
+  std::vector<std::string> out = hevsim::io::to_strings(ws);
+  for (const auto& w : out) std::cerr << "warning: " << w << "\n";
   return out;
 }
 

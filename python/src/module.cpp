@@ -64,15 +64,9 @@ struct py_vehicle {
   std::vector<std::string> warnings;  ///< implausible values in the spec (io/plausibility.hpp)
 };
 
-std::vector<std::string> texts(const std::vector<hevsim::io::input_warning>& ws) {
-  std::vector<std::string> out;
-  for (const auto& w : ws) out.push_back(hevsim::io::to_string(w));
-  return out;
-}
-
 /// A cycle's implausible values; throws data_error for impossible ones (as
 /// the command line does after loading a cycle).
-std::vector<std::string> cycle_warnings(const drive_cycle& c) { return texts(hevsim::io::check_cycle(c, c.name)); }
+std::vector<std::string> cycle_warnings(const drive_cycle& c) { return hevsim::io::to_strings(hevsim::io::check_cycle(c, c.name)); }
 
 std::shared_ptr<py_vehicle> built_from(hevsim::vehicle::vehicle_spec spec, const nlohmann::json& j,
                                        const std::string& data_dir) {
@@ -80,7 +74,7 @@ std::shared_ptr<py_vehicle> built_from(hevsim::vehicle::vehicle_spec spec, const
   v->spec = std::move(spec);
   v->json_text = j.dump();
   v->data_dir = data_dir;
-  v->warnings = texts(hevsim::io::check_vehicle_spec(v->spec, v->spec.file));
+  v->warnings = hevsim::io::to_strings(hevsim::io::check_vehicle_spec(v->spec, v->spec.file));
   v->built = std::make_shared<const hevsim::vehicle::built_vehicle>(hevsim::vehicle::build_vehicle(v->spec, data_dir));
   return v;
 }

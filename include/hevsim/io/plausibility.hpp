@@ -38,6 +38,13 @@ struct input_warning {
 
 /// The warning as results and records carry it: "WHERE: MESSAGE".
 [[nodiscard]] inline std::string to_string(const input_warning& w) { return w.where + ": " + w.message; }
+/// Each warning as to_string writes it, in order (what `run_result::warnings` holds).
+[[nodiscard]] inline std::vector<std::string> to_strings(const std::vector<input_warning>& ws) {
+  std::vector<std::string> out;
+  out.reserve(ws.size());
+  for (const auto& w : ws) out.push_back(to_string(w));
+  return out;
+}
 
 /// The bounds. `warn_*`: beyond it a value is implausible (a warning);
 /// `error_*`: beyond it no road vehicle has it (data_error).

@@ -19,8 +19,8 @@ endforeach()
 # on the fuzzer's arguments.
 include(${PROJECT_SOURCE_DIR}/cmake/HevsimCli11.cmake)
 if(NOT HEVSIM_CLI11)
-  message(STATUS "fuzz_cli left out: CLI11 not found (Debian libcli11-dev)")
-  return()
+  # scripts/deps installs it: a fuzz target is never left out silently.
+  message(FATAL_ERROR "fuzz_cli needs CLI11 (Debian libcli11-dev; scripts/deps installs it)")
 endif()
 add_executable(fuzz_cli fuzz_cli.cpp ${PROJECT_SOURCE_DIR}/apps/cli/app.cpp)
 hevsim_add_program(fuzz_cli)

@@ -28,3 +28,15 @@ def reference_program():
         pytest.fail("HEVSIM_PY_REFERENCE must name the built hevsim_py_reference "
                     "(cmake --build <dir> --target hevsim_py_reference; run through ctest)")
     return exe
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """No silent skips: a skipped test (a missing package, a missing
+    environment) fails the run, since every package it could need is one
+    that scripts/deps installs."""
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    skipped = reporter.stats.get("skipped", []) if reporter else []
+    if skipped and session.exitstatus == 0:
+        names = ", ".join(r.nodeid for r in skipped)
+        reporter.write_line(f"hevsim: {len(skipped)} test(s) skipped, which counts as a failure: {names}", red=True)
+        session.exitstatus = 1

@@ -13,7 +13,10 @@ import hevsim
 import hevsim.dask
 from conftest import DATA_DIR, VEHICLE_FILES
 
-distributed = pytest.importorskip("distributed")
+try:
+    import distributed
+except ImportError as e:  # scripts/deps installs it: a missing package is a failure, not a skip
+    raise ImportError("the Dask test needs Debian's python3-distributed (scripts/deps installs it)") from e
 
 
 NUMERIC_FIELDS = ("duration_s", "distance_m", "distance_km", "fuel_J", "fuel_L", "fuel_MJ", "L_per_100km", "mpge",

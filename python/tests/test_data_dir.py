@@ -35,7 +35,7 @@ def _data_dir_of_installed(site, env_data=None):
 def test_installed_package_uses_only_its_own_data(tmp_path):
     build, cmake = os.environ.get("HEVSIM_BUILD_DIR"), os.environ.get("HEVSIM_CMAKE")
     if not build or not cmake:
-        pytest.skip("run through ctest (HEVSIM_BUILD_DIR, HEVSIM_CMAKE)")
+        pytest.fail("run through ctest, which sets HEVSIM_BUILD_DIR and HEVSIM_CMAKE")
     prefix = tmp_path / "prefix"
     subprocess.run([cmake, "--install", build, "--prefix", str(prefix)], check=True, capture_output=True)
     site = str(prefix / os.environ.get("HEVSIM_PYTHON_INSTALL_DIR", "lib/python3/dist-packages"))

@@ -29,9 +29,19 @@ target_compile_definitions(hevsim_tests PRIVATE
 
 # doctest_discover_tests writes each name inside a CMake bracket argument and a
 # semicolon list: a name whose [ and ] do not pair (e.g. "(0, 1]") breaks the
-# generated add_test call for that name and every name after it. Say which one
-# at configure time instead.
+# generated add_test call for that name and every name after it, and a name
+# with a ";" is cut there into two tests that both pass without running
+# anything (the filter of the first matches no case). Say which one at
+# configure time instead.
 foreach(source IN LISTS hevsim_test_sources)
+  # Read raw, the ";" made harmless first: CMake would split the text at it like any list.
+  file(READ "${source}" text)
+  string(REPLACE ";" "<semicolon>" text "${text}")
+  string(REGEX MATCH "TEST_CASE\\(\"[^\"\n]*<semicolon>[^\"\n]*\"" cut "${text}")
+  if(cut)
+    string(REPLACE "<semicolon>" "';'" cut "${cut}")
+    message(FATAL_ERROR "${source}: a test name with a ';' is cut there by CTest discovery: ${cut}")
+  endif()
   file(STRINGS "${source}" cases REGEX "TEST_CASE\\(\"")
   foreach(line IN LISTS cases)
     string(REGEX REPLACE "[^[]" "" opening "${line}")

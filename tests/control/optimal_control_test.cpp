@@ -138,7 +138,7 @@ TEST_CASE("dp::optimal_run: the measured Prius's optimal UDDS closes its balance
   check_optimal_run(pt, dp::power_levels<dp::line_speed>{line.max_power_W(), 30, {line}}, o);
 }
 
-TEST_CASE("dp::equivalence: s = s0 + gain times the SoC below its target; a bracket that ends on one side is an error") {
+TEST_CASE("dp::equivalence: s = s0 + gain times the SoC below its target, a bracket that ends on one side is an error") {
   const dp::equivalence f{2.0, 10.0, 0.6};
   CHECK(f.at(0.6) == 2.0);
   CHECK(f.at(0.5) == doctest::Approx(3.0));

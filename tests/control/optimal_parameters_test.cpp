@@ -210,7 +210,7 @@ TEST_CASE("ecms: as the equivalence factor s rises the step moves from the batte
   }
 }
 
-TEST_CASE("ecms: the SoC feedback raises s below the target and lowers it above; gain 0 is the plain factor") {
+TEST_CASE("ecms: the SoC feedback raises s below the target and lowers it above, gain 0 is the plain factor") {
   // s0 = 4, gain = 10, target 0.6: s = 4 + 10·(0.6 − SoC) (ecms.hpp's
   // definition): SoC 0.4 -> 6, 0.5 -> 5, 0.6 -> 4, 0.7 -> 3. With the table
   // of the previous case (D = 2 kW): u = 4, 3, 2, 1: the engine's share,
@@ -480,7 +480,7 @@ drive_cycle one_minute() {
 
 }  // namespace
 
-TEST_CASE("ecms: on the Prius a higher s0 or a feedback gain ends the SoC higher; the bisection lands on a midpoint") {
+TEST_CASE("ecms: on the Prius a higher s0 or a feedback gain ends the SoC higher, the bisection lands on a midpoint") {
   // The definitions: s0 is the price of a joule from the battery, so a
   // dearer one (6 against 1) leaves more in it at the end; with s0 = 1 the
   // SoC falls below its target (the start), and a positive gain raises s as
@@ -519,7 +519,7 @@ TEST_CASE("ecms: on the Prius a higher s0 or a feedback gain ends the SoC higher
   CHECK(e.run.delta_soc() == ecms_dsoc(e.factor.s0, 0.0));
 }
 
-TEST_CASE("dp::optimal_run: soc_tolerance is the window start plus or minus it; pass_tolerance decides the passes") {
+TEST_CASE("dp::optimal_run: soc_tolerance is the window start plus or minus it, pass_tolerance decides the passes") {
   // By optimal_options' definitions: a tolerance t is the final window
   // [x0 − t, x0 + t] (the same plan, bit for bit, as that window given);
   // the passes stop at the first whose replay costs within pass_tolerance

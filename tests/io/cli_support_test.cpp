@@ -49,7 +49,7 @@ TEST_CASE("cli_support: a range FROM:TO:COUNT gives COUNT values with both ends"
   CHECK(numbers(parse_grid_values("--set m", "5:5:1")) == std::vector<double>{5.0});
 }
 
-TEST_CASE("cli_support: a value or a comma list; numbers, booleans and strings") {
+TEST_CASE("cli_support: a value or a comma list, numbers, booleans and strings") {
   CHECK(numbers(parse_grid_values("--set m", "1500")) == std::vector<double>{1500.0});
   CHECK(numbers(parse_grid_values("--set m", "1,2.5,-3e2")) == std::vector<double>{1.0, 2.5, -300.0});
   const auto s = parse_grid_values("--set gearbox.type", "manual,automatic");
@@ -218,7 +218,7 @@ TEST_CASE("cli_support: CSV fields and numbers") {
   CHECK(contains(h, ",mode_load_levelling_s,limits_failed"));
 }
 
-TEST_CASE("cli_support: parse_sets refuses a path given twice; for_each_grid_spec names each point") {
+TEST_CASE("cli_support: parse_sets refuses a path given twice, for_each_grid_spec names each point") {
   const std::string m = data_error_message([] { (void)hevsim::io::parse_sets({"test_mass_kg=1", "gearbox.ratios[0]=4", "test_mass_kg=2"}); });
   CHECK(m == "--set test_mass_kg: given twice (each field may be set once)");
   const auto axes = hevsim::io::parse_sets({"test_mass_kg=1200,1300", "gearbox.type=automatic,manual"});
@@ -257,7 +257,7 @@ TEST_CASE("cli_support: read_vehicle_json has the loader's messages") {
                  "udds.csv: not valid JSON: "));
 }
 
-TEST_CASE("cli_support: fuel must be finite and >= 0 (an EV's 0 passes); an invalid SoC correction fails") {
+TEST_CASE("cli_support: fuel must be finite and >= 0 (an EV's 0 passes), an invalid SoC correction fails") {
   hevsim::run_result r;
   r.cycle = "ev";
   r.distance_m = 100.0;

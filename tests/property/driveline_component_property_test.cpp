@@ -64,7 +64,7 @@ TEST_CASE("property: a gearbox with drag and mesh losses never gives power and n
   }
 }
 
-TEST_CASE("property: a warm-up's warmth stays in [0, 1], rises with fuel, falls at rest; friction falls as it warms") {
+TEST_CASE("property: a warm-up's warmth stays in [0, 1], rises with fuel, falls at rest, friction falls as it warms") {
   for (int i = 0; i < cases; ++i) {
     const std::uint64_t seed = 0x5eed0301 + static_cast<std::uint64_t>(i);
     std::mt19937_64 rng(seed);

@@ -758,7 +758,7 @@ TEST_CASE("cycle run: run_built runs the built powertrain and run_recorder keeps
 // How the named cycles mark the cold start and the soak (io/data_paths.hpp)
 // ===========================================================================
 
-TEST_CASE("cycles: ftp75 by name starts cold with its key-off soak; udds by name is hot and has no soak") {
+TEST_CASE("cycles: ftp75 by name starts cold with its key-off soak, udds by name is hot and has no soak") {
   const drive_cycle ftp = io::resolve_cycle("ftp75", data_dir);
   CHECK(ftp.cold_start);
   REQUIRE(ftp.key_on.size() == ftp.size());

@@ -162,7 +162,7 @@ TEST_CASE("spec units: rpm, kW and kWh") {
 
 // ---------------------------------------------------------------- read_test_cars
 
-TEST_CASE("spec list: the drive_code column reads F, R, A, 4 and P; one axle for F and R, both for A, 4 and P") {
+TEST_CASE("spec list: the drive_code column reads F, R, A, 4 and P, one axle for F and R, both for A, 4 and P") {
   // The rule of spec_of's doc comment: final drive on both axles where the drive code is A, 4 or P.
   const auto rows = read(header_with_drive,
                          "T1,0,Make,Front,gasoline,,SA,6,2.0,200,3500,3.0,30,30,0.2,0.02,F\n"
@@ -322,7 +322,7 @@ TEST_CASE("spec of a car: the wheel radius makes top gear turn the engine at the
   CHECK(vehicle::spec_of(b).wheel_radius_m == doctest::Approx(0.25026529111).epsilon(1e-10));
 }
 
-TEST_CASE("spec of a car: a mild hybrid is conventional with a note; a gear count without a set fails") {
+TEST_CASE("spec of a car: a mild hybrid is conventional with a note, a gear count without a set fails") {
   vehicle::test_car m = sedan();
   m.hybrid_type = "MHEV";
   const vehicle::vehicle_spec s = vehicle::spec_of(m);

@@ -92,7 +92,7 @@ TEST_CASE("test_car: a CVT row is a CVT spanning a spread of 7 below its top rat
   CHECK(top_gear_rpm_at_60mph(s) == doctest::Approx(1800.0));
 }
 
-TEST_CASE("test_car: hybrids are sized from the engine by the stated shares; mild hybrids are conventional") {
+TEST_CASE("test_car: hybrids are sized from the engine by the stated shares, mild hybrids are conventional") {
   const auto rows = rows_of(std::string(sedan) +
                             "T2,0,Make,Split,gasoline,HEV,CVT,1,2.5,200,4000,3.5,22,30,0.2,0.02,x,,\n"
                             "T3,0,Make,Plug,gasoline,PHEV,SA,8,2.0,300,4500,3.2,28,30,0.2,0.02,x,,\n"

@@ -33,7 +33,7 @@ target_compile_definitions(hevsim_tests PRIVATE
 # with a ";" is cut there into two tests that both pass without running
 # anything (the filter of the first matches no case). Say which one at
 # configure time instead.
-foreach(source IN LISTS hevsim_test_sources)
+foreach(source IN LISTS hevsim_test_sources ITEMS "${CMAKE_CURRENT_SOURCE_DIR}/core/allocation_test.cpp")
   # Read raw, the ";" made harmless first: CMake would split the text at it like any list.
   file(READ "${source}" text)
   string(REPLACE ";" "<semicolon>" text "${text}")

@@ -2,7 +2,7 @@
 // (parts/control.hpp, parts/planetary_drive.hpp, parts/p2_drive.hpp,
 // parts/two_motor_drive.hpp, control/thermostat.hpp, control/load_following.hpp,
 // control/shift.hpp, control/cvt_ratio.hpp) and of the builder's
-// place_in_window (vehicle/builder.hpp): for each parameter, its value moves
+// place_in_window (vehicle/build/sizing.hpp): for each parameter, its value moves
 // the manager's decision the way the parameter's definition says, at an
 // operating point worked by hand. Every manager is called directly on a
 // hand-made view (step, SoC, demand, drive, preview, loads), never through a
@@ -1066,7 +1066,7 @@ TEST_CASE("best_efficiency_ratio: the driving floor lifts the engine only when a
 }
 
 // =============================================================================
-// place_in_window (vehicle/builder.hpp)
+// place_in_window (vehicle/build/sizing.hpp, included by vehicle/builder.hpp)
 // =============================================================================
 
 namespace {

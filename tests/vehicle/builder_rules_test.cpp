@@ -4,7 +4,7 @@
 // and gearbox losses, the shift schedule, the warm-up, the hybrid and EV
 // defaults) the built powertrain is checked against a value worked out here,
 // by hand (the arithmetic is in the comments) or from the rule's own source:
-// the constant's doc comment in builder.hpp, or the data file (data/maps/...,
+// the constant's doc comment in vehicle/build/catalogue.hpp, or the data file (data/maps/...,
 // data/batteries/...), read here and reduced by this file's own code. Each
 // default the builder fills in must appear among the assumptions exactly when
 // the spec leaves it out. builder_test.cpp covers the rest (rated powers,
@@ -905,4 +905,62 @@ TEST_CASE("builder rules: a parallel hybrid's defaults are noted exactly when th
     CHECK(mentions(bare, what));
     CHECK_FALSE(mentions(full, what));
   }
+}
+
+// ---------------------------------------------------------------------------
+// The assumptions log: records, rendered to the assumption list
+// ---------------------------------------------------------------------------
+
+namespace {
+// The record of `field`; fails the test if there is not exactly one.
+const assumption& record_of(const built_vehicle& b, const std::string& field) {
+  const auto n = std::count_if(b.log.records.begin(), b.log.records.end(),
+                               [&](const assumption& a) { return a.field == field; });
+  REQUIRE_MESSAGE(n == 1, field);
+  return *std::find_if(b.log.records.begin(), b.log.records.end(),
+                       [&](const assumption& a) { return a.field == field; });
+}
+}  // namespace
+
+TEST_CASE("builder rules: an assumption's text is its words, value, unit and rule, joined as it says") {
+  using join = assumption::join;
+  CHECK(to_text({.field = "accessory_kW", .what = "accessories:", .value = 0.5, .unit = "kW",
+                 .rule = "not in the spec"}) == "accessories: 0.5 kW (not in the spec)");
+  CHECK(to_text({.field = "f", .what = "speed", .value = 6000.4, .unit = "rpm", .rule = "from the map",
+                 .rule_join = join::space}) == "speed 6000 rpm from the map");
+  CHECK(to_text({.field = "f", .what = "module", .value = 10.7012, .unit = "V", .rule = "derived",
+                 .rule_join = join::comma}) == "module 10.7 V, derived");
+  CHECK(to_text({.field = "f", .what = "torque scaled", .value = assumption::factor{1.23456}, .rule = "to 2 L",
+                 .rule_join = join::space}) == "torque scaled x1.23 to 2 L");
+  CHECK(to_text({.field = "f", .what = "gearbox:", .value = "manual", .rule = "type not in the spec"}) ==
+        "gearbox: manual (type not in the spec)");
+  CHECK(to_text({.field = "f", .what = "at rest decoupled", .rule = "neutral idle"}) ==
+        "at rest decoupled (neutral idle)");
+  CHECK(to_text({.field = "f", .what = "final drive: efficiency", .value = 0.97}) == "final drive: efficiency 0.97");
+}
+
+TEST_CASE("builder rules: the assumption list is the text of the log's records, which keep the values") {
+  const built_vehicle b = build_vehicle(spec_of(car(R"("id": "log", "architecture": "conventional",
+      "engine": {"type": "spark_ignition", "rated_power_kW": 100})")),
+                                        data_dir);
+  REQUIRE(b.log.records.size() == b.assumptions.size());
+  CHECK(to_text(b.log) == b.assumptions);
+  const assumption& acc = record_of(b, "accessory_kW");
+  CHECK(std::get<double>(acc.value) == 0.5);
+  CHECK(acc.unit == "kW");
+  CHECK(acc.rule == "not in the spec");
+  CHECK(std::get<std::string>(record_of(b, "gearbox.type").value) == "automatic");
+  // The final drive's record holds the built ratio itself, not its 3 digits.
+  const auto& gb = std::get<conventional_car<6>>(b.powertrain).shaft_part<0>().gearbox;
+  CHECK(std::get<double>(record_of(b, "final_drive.ratio").value) == gb.final_drive_ratio);
+  CHECK(std::get<double>(record_of(b, "final_drive.efficiency").value) == gb.final_drive_efficiency);
+  // The GM map scaled by power: torque × 100 kW / its peak power.
+  const double k = 100e3 / peak_of(engine_file("epa_alpha_gm_2p5_ecotec_lcv.json")).power_W;
+  CHECK(std::get<assumption::factor>(record_of(b, "engine.scaling").value).k == doctest::Approx(k));
+  // A spec that gives a value leaves no record of it.
+  const built_vehicle g = build_vehicle(spec_of(car(R"("id": "log2", "architecture": "conventional",
+      "accessory_kW": 0.4, "engine": {"type": "spark_ignition", "rated_power_kW": 100})")),
+                                        data_dir);
+  CHECK(std::none_of(g.log.records.begin(), g.log.records.end(),
+                     [](const assumption& a) { return a.field == "accessory_kW"; }));
 }

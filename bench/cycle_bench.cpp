@@ -23,7 +23,7 @@
 
 #include "baselines.hpp"
 #include "table_reporter.hpp"
-#include "vehicles.hpp"
+#include "thesis_vehicles.hpp"
 
 namespace {
 

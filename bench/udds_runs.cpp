@@ -10,7 +10,7 @@
 #include <string>
 
 #include "baselines.hpp"
-#include "vehicles.hpp"
+#include "thesis_vehicles.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 2) {

@@ -17,6 +17,29 @@ namespace bench {
 
 using namespace hevsim;
 
+/// Calls `f(spec, data, gearbox)` for each of the six conventional vehicles:
+/// its spec, its map scaled to its displacement and its gearbox, as
+/// vehicles::run_conventional builds them.
+template <class F>
+void for_each_conventional_spec(F&& f) {
+  for (const auto& spec : vehicles::thesis_conventional_vehicles()) {
+    const engine_map_data data = scale_displacement(
+        io::load_engine_map(report::data(std::string("maps/") + spec.engine_map)), spec.displacement_L);
+    const double tmax = data.torque_Nm.maxCoeff();
+    if (spec.gearbox == vehicles::box::manual5) f(spec, data, thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8));
+    else f(spec, data, thesis_automatic_gearbox());
+  }
+}
+
+/// One conventional vehicle's default variant (as vehicles::run_conventional builds it).
+template <class G>
+vehicles::default_conventional<G> default_conventional(const vehicles::conventional_spec& spec,
+                                                       const engine_map_data& data, const G& gearbox) {
+  conventional_vehicle_params<hysteresis_shift> dp{spec.id, spec.body, 500.0, {}, {}};
+  dp.shift.overspeed_rpm = units::to_rpm(data.speed_rad_s[data.speed_rad_s.size() - 1]);
+  return make_conventional_vehicle(dp, map_engine<linear_interp>(data, {800.0 * units::rpm}), gearbox);
+}
+
 /// The default-variant Passat TDI as vehicles::run_conventional builds it:
 /// the baselines in cycle_bench.cpp are checked against this one.
 inline vehicles::default_conventional<manual_gearbox_5> default_passat() {
@@ -24,90 +47,61 @@ inline vehicles::default_conventional<manual_gearbox_5> default_passat() {
   const engine_map_data data = scale_displacement(
       io::load_engine_map(report::data(std::string("maps/") + spec.engine_map)), spec.displacement_L);
   const double tmax = data.torque_Nm.maxCoeff();
-  conventional_vehicle_params<hysteresis_shift> p{spec.id, spec.body, 500.0, {}, {}};
-  p.shift.overspeed_rpm = units::to_rpm(data.speed_rad_s[data.speed_rad_s.size() - 1]);
-  return make_conventional_vehicle(p, map_engine<linear_interp>(data, {800.0 * units::rpm}),
-                                   thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8));
+  return default_conventional(spec, data, thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8));
 }
 
-/// The six conventional vehicles, thesis and default variants (as
-/// vehicles::run_conventional builds them).
-template <class F>
-void for_each_conventional(F&& f) {
-  for (const auto& spec : vehicles::thesis_conventional_vehicles()) {
-    const engine_map_data data = scale_displacement(
-        io::load_engine_map(report::data(std::string("maps/") + spec.engine_map)), spec.displacement_L);
-    const double idle = 800.0 * units::rpm;
-    const double tmax = data.torque_Nm.maxCoeff();
-    auto build = [&](auto gearbox) {
-      using G = decltype(gearbox);
-      using T = vehicles::thesis_conventional<G>;
-      typename T::params tp{spec.id, spec.body, 500.0, vehicles::thesis_shift_for(spec.gearbox, tmax), {}, {}};
-      conventional_vehicle_params<hysteresis_shift> dp{spec.id, spec.body, 500.0, {}, {}};
-      dp.shift.overspeed_rpm = units::to_rpm(data.speed_rad_s[data.speed_rad_s.size() - 1]);
-      f(std::string(spec.id) + "/thesis", T(tp, map_engine<nearest_cell>(data, {idle}), gearbox));
-      f(std::string(spec.id) + "/default", make_conventional_vehicle(dp, map_engine<linear_interp>(data, {idle}), gearbox));
-    };
-    if (spec.gearbox == vehicles::box::manual5) build(thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8));
-    else build(thesis_automatic_gearbox());
-  }
-}
+/// The Saturn SL's map and the Subaru Justy push-belt CVT (examples/saturn_transmissions.cpp).
+struct saturn_cvt_parts {
+  vehicles::conventional_spec spec = vehicles::thesis_conventional_vehicles()[2];
+  engine_map_data engine = io::load_engine_map(report::data(std::string("maps/") + spec.engine_map));
+  pushbelt_cvt cvt = pushbelt_cvt(io::load_cvt_map(report::data("maps/advisor_tx_cvt50_subaru_justy_ecvt.json")), {});
+};
 
-/// The Saturn SL with the push-belt CVT (examples/saturn_transmissions.cpp).
+/// The Saturn SL with the push-belt CVT, default variant.
 template <class F>
 void for_each_cvt(F&& f) {
-  const auto spec = vehicles::thesis_conventional_vehicles()[2];
-  const engine_map_data data = io::load_engine_map(report::data(std::string("maps/") + spec.engine_map));
-  const double idle = 800.0 * units::rpm;
-  const map_engine<nearest_cell> thesis_engine(data, {idle});
-  const map_engine<linear_interp> engine(data, {idle});
-  const pushbelt_cvt cvt(io::load_cvt_map(report::data("maps/advisor_tx_cvt50_subaru_justy_ecvt.json")), {});
-  thesis_cvt_ratio thesis_ratio;
-  thesis_ratio.torque_ref_Nm = data.torque_Nm.maxCoeff();
-  using cvt_t = conventional<map_engine<nearest_cell>, pushbelt_cvt, thesis_cvt_ratio, thesis_conventional_rules>;
-  f("saturn_sl_1996_cvt/thesis", cvt_t({spec.id, spec.body, 500.0, thesis_ratio, {}, {}}, thesis_engine, cvt));
+  const saturn_cvt_parts parts;
+  const map_engine<linear_interp> engine(parts.engine, {800.0 * units::rpm});
   f("saturn_sl_1996_cvt/default",
-    make_conventional_vehicle(
-        conventional_vehicle_params<best_efficiency_ratio>{spec.id, spec.body, 500.0, best_efficiency_ratio(engine), {}},
-        engine, cvt));
+    make_conventional_vehicle(conventional_vehicle_params<best_efficiency_ratio>{parts.spec.id, parts.spec.body, 500.0,
+                                                                                 best_efficiency_ratio(engine), {}},
+                              engine, parts.cvt));
 }
 
-/// The 1997 FutureCar, series hybrid: thesis, default and Hawker-pack variants.
+/// The 1997 FutureCar's parts (examples/wvu_futurecar_1997.cpp).
+struct futurecar97_parts {
+  engine_map_data engine =
+      scale_displacement(io::load_engine_map(report::data("maps/advisor_fc_si95_saturn_1p9_dohc.json")), 1.6);
+  map_motor motor = map_motor(io::load_motor_map(report::data("maps/advisor_mc_pm32ev_uqm_sr218n.json")));
+  thesis_battery pack = thesis_battery({324.0, 13.0, 0.52});
+  rint_battery hawker =
+      rint_battery(io::load_battery_module(report::data("batteries/advisor_ess_pb12_hawker_genesis_12ah.json")),
+                   {27, 1, 22.0});
+  vehicle_body body = vehicles::thesis_body(1800, 0.30, 2.05, 0.005);
+  double tmax = motor.map_torque_max();
+  manual_gearbox_5 gearbox = thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8);
+};
+
+/// The 1997 FutureCar, series hybrid: default and Hawker-pack variants.
 template <class F>
 void for_each_series(F&& f) {
-  const auto engine_data =
-      scale_displacement(io::load_engine_map(report::data("maps/advisor_fc_si95_saturn_1p9_dohc.json")), 1.6);
-  const map_motor motor(io::load_motor_map(report::data("maps/advisor_mc_pm32ev_uqm_sr218n.json")));
+  const futurecar97_parts parts;
   const double idle = 800.0 * units::rpm;
-  const thesis_battery pack({324.0, 13.0, 0.52});
-  const rint_battery hawker(
-      io::load_battery_module(report::data("batteries/advisor_ess_pb12_hawker_genesis_12ah.json")), {27, 1, 22.0});
-  const vehicle_body body = vehicles::thesis_body(1800, 0.30, 2.05, 0.005);
-  const double tmax = motor.map_torque_max();
-  const auto gearbox = thesis_manual_gearbox(tmax > 200.0 && tmax < 250.0 ? 3.9 : 4.8);
-  const thesis_shift shift = vehicles::thesis_shift_for(vehicles::box::manual5, tmax);
   const least_power_gear gears{series_common{}.motor_ratio};
-  using thesis_car =
-      vehicles::futurecar97<map_engine<nearest_cell>, thesis_battery, thesis_shift, thermostat, thesis_series_rules>;
   const std::string id = "wvu_futurecar_1997";
-  f(id + "/thesis", thesis_car({id, body, 500.0, {}, shift, {}, {}, {}},
-                               map_engine<nearest_cell>(engine_data, {idle}), motor, pack, gearbox));
-  const series_hybrid_params<least_power_gear> dp{id, body, 500.0, {}, gears, {}, {}};
-  f(id + "/default", make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, pack, gearbox));
-  f(id + "/default_hawker",
-    make_series_hybrid(dp, map_engine<linear_interp>(engine_data, {idle}), motor, hawker, gearbox));
+  const series_hybrid_params<least_power_gear> dp{id, parts.body, 500.0, {}, gears, {}, {}};
+  f(id + "/default", make_series_hybrid(dp, map_engine<linear_interp>(parts.engine, {idle}), parts.motor, parts.pack,
+                                        parts.gearbox));
+  f(id + "/default_hawker", make_series_hybrid(dp, map_engine<linear_interp>(parts.engine, {idle}), parts.motor,
+                                               parts.hawker, parts.gearbox));
 }
 
-/// The 1998 FutureCar, parallel hybrid: thesis, default and Hawker-pack variants.
+/// The 1998 FutureCar, parallel hybrid: default and Hawker-pack variants.
 template <class F>
 void for_each_parallel(F&& f) {
   const auto parts = vehicles::futurecar98();
   const double idle = 800.0 * units::rpm;
-  using thesis_car = parallel<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift,
-                              semi_load_following, thesis_parallel_rules>;
   const std::string id = "wvu_futurecar_1998";
-  f(id + "/thesis", thesis_car({id, parts.body, 500.0, {}, parts.thesis_gears, {}, {}, {}},
-                               map_engine<nearest_cell>(parts.engine, {idle}), parts.motor, parts.pack, parts.gearbox));
   const parallel_hybrid_params<hysteresis_shift> dp{id, parts.body, 500.0, {}, parts.default_gears, {}, {}};
   f(id + "/default", make_parallel_hybrid(dp, map_engine<linear_interp>(parts.engine, {idle}), parts.motor,
                                           parts.pack, parts.gearbox));
@@ -115,27 +109,9 @@ void for_each_parallel(F&& f) {
                                                  parts.hawker, parts.gearbox));
 }
 
-/// The 1997 Prius, power split: the thesis configuration and the measured parts.
+/// The 1997 Prius from its measured parts, power split.
 template <class F>
 void for_each_power_split(F&& f) {
-  {
-    const auto engine_data =
-        scale_displacement(io::load_engine_map(report::data("maps/advisor_fc_si95_saturn_1p9_dohc.json")), 1.5);
-    const map_motor mg2(
-        scale_torque(io::load_motor_map(report::data("maps/advisor_mc_pm32ev_uqm_sr218n.json")), 1.0 / 3.0));
-    const fixed_efficiency_generator alternator{0.90, 0.98, 1.0};
-    power_split_common common;
-    common.planetary = {50, 100, 1.0};
-    common.final_drive_ratio = 2.15;
-    common.initial_soc = 0.70;
-    common.engine_max_speed_rad_s = engine_data.speed_rad_s.maxCoeff();
-    using car = power_split<map_engine<nearest_cell>, fixed_efficiency_generator, thesis_battery, rules_own_control,
-                            thesis_power_split_rules>;
-    f("toyota_prius_1997/thesis",
-      car({"toyota_prius_1997", vehicles::thesis_body(1200, 0.30, 1.9, 0.0055), 500.0, common, {}, {}, {}},
-          map_engine<nearest_cell>(engine_data, {800.0 * units::rpm}), alternator, mg2,
-          thesis_battery({324.0, 13.0, 0.28})));
-  }
   const engine_map_data engine_data = io::load_engine_map(report::data("maps/advisor_fc_prius_jpn_1p5.json"));
   const map_engine<linear_interp> engine(engine_data, {*engine_data.idle_speed_rad_s});
   motor_map_data mg1_data = io::load_motor_map(report::data("maps/advisor_gc_prius_jpn_mg1.json"));
@@ -170,17 +146,6 @@ void for_each_composed(F&& f) {
   f("p2_hybrid_example/default", vehicles::make_p2_hybrid());
   f("two_motor_hybrid_example/default", vehicles::make_two_motor_hybrid());
   f("toyota_mirai_2016/default", vehicles::make_mirai());
-}
-
-/// Every example vehicle and variant above.
-template <class F>
-void for_each_vehicle(F&& f) {
-  for_each_conventional(f);
-  for_each_cvt(f);
-  for_each_series(f);
-  for_each_parallel(f);
-  for_each_power_split(f);
-  for_each_composed(f);
 }
 
 }  // namespace bench

@@ -10,8 +10,9 @@ list(FILTER hevsim_test_sources EXCLUDE REGEX "/core/allocation_test\\.cpp$")
 
 add_executable(hevsim_tests main.cpp ${hevsim_test_sources})
 target_link_libraries(hevsim_tests PRIVATE doctest::doctest)
-# Lets tests write #include "support/....hpp".
-target_include_directories(hevsim_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+# Lets tests write #include "support/....hpp", and #include "vehicles/....hpp" for the
+# example vehicles that are compositions of parts (examples/vehicles/architectures.hpp).
+target_include_directories(hevsim_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/examples")
 hevsim_add_program(hevsim_tests)
 # doctest and the external libraries parsed once for all the test files
 # instead of in each. Not the library itself: a header of all of hevsim
@@ -133,4 +134,5 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   hevsim_compile_fail(part_missing_member "every part of the chain must be a ShaftPart")
   hevsim_compile_fail(ports_do_not_connect "every bus part must be a BusLoad")
   hevsim_compile_fail(controller_wrong_shape "the controller must model EnergyManager")
+  hevsim_compile_fail(source_name "no source of this name in the composition")
 endif()

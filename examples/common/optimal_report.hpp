@@ -78,7 +78,7 @@ template <class PT, class F>
 void with_source(const PT& pt, F&& f) {
   const auto& d = pt.drive();
   if constexpr (requires { d.engine; }) {
-    f(d.engine, std::bool_constant<requires { d.planetary; } || requires { d.lockup_ratio; }>{});
+    f(d.engine, std::bool_constant<requires { d.planetary; } || requires { d.generator; }>{});
   } else {
     bool found = false;
     boost::hana::for_each(pt.bus().parts, [&](const auto& p) {
@@ -97,7 +97,8 @@ void with_source(const PT& pt, F&& f) {
 /// speed, also coupled where the drive has a lock-up clutch. Calls f(candidates).
 template <class PT, class F>
 void with_candidates(const PT& pt, std::size_t levels, F&& f) {
-  constexpr bool lockup = requires { pt.drive().lockup_ratio; };
+  // A lock-up clutch to close: the two-motor's engine with its generator (engine_generator_source).
+  constexpr bool lockup = requires { pt.drive().generator; };
   detail_optimal::with_source(pt, [&](const auto& source, auto on_line) {
     if constexpr (requires { source.max_net_W(); }) {
       f(hevsim::dp::power_levels<>{source.max_net_W(), levels, {}, false});

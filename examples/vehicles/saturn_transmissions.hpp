@@ -10,6 +10,8 @@
 #include "common/report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 
+#include <hevsim/thesis/conventional.hpp>
+
 namespace vehicles {
 
 using namespace hevsim;

@@ -9,6 +9,8 @@
 // constant BMEP; the thesis's own maps are not published.
 #include "common/report.hpp"
 
+#include <hevsim/thesis/conventional.hpp>
+
 namespace vehicles {
 
 using namespace hevsim;

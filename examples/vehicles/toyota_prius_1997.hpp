@@ -20,6 +20,8 @@
 #include "common/report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 
+#include <hevsim/thesis/power_split.hpp>
+
 namespace vehicles {
 
 using namespace hevsim;

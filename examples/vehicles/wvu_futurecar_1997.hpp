@@ -15,6 +15,9 @@
 #include "common/report.hpp"
 #include "vehicles/thesis_conventional.hpp"
 
+#include <hevsim/thesis/electric.hpp>
+#include <hevsim/thesis/series.hpp>
+
 namespace vehicles {
 
 using namespace hevsim;

@@ -17,6 +17,8 @@
 #include "vehicles/thesis_conventional.hpp"
 #include "vehicles/wvu_futurecar_1997.hpp"
 
+#include <hevsim/thesis/parallel.hpp>
+
 namespace vehicles {
 
 using namespace hevsim;

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Everything in hevsim.
+/// Everything in hevsim but the thesis's hand-written powertrains (their
+/// umbrella is thesis.hpp, beside this one).
 #include <hevsim/version.hpp>
 
 #include <hevsim/core/cycle.hpp>
@@ -23,7 +24,6 @@
 #include <hevsim/components/battery.hpp>
 #include <hevsim/components/cold_start.hpp>
 #include <hevsim/components/cvt.hpp>
-#include <hevsim/components/electric_bus.hpp>
 #include <hevsim/components/engine_data.hpp>
 #include <hevsim/components/gearbox.hpp>
 #include <hevsim/components/map_engine.hpp>
@@ -43,17 +43,19 @@
 #include <hevsim/parts/bus.hpp>
 #include <hevsim/parts/composed.hpp>
 #include <hevsim/parts/control.hpp>
-#include <hevsim/parts/coupler_drive.hpp>
+#include <hevsim/parts/clutch.hpp>
 #include <hevsim/parts/electric_machine.hpp>
 #include <hevsim/parts/engine_drive.hpp>
+#include <hevsim/parts/engine_source.hpp>
 #include <hevsim/parts/engine_use.hpp>
 #include <hevsim/parts/fuel_cell.hpp>
 #include <hevsim/parts/genset.hpp>
-#include <hevsim/parts/p2_drive.hpp>
 #include <hevsim/parts/part.hpp>
 #include <hevsim/parts/planetary_drive.hpp>
+#include <hevsim/parts/shaft_machine.hpp>
+#include <hevsim/parts/sources.hpp>
 #include <hevsim/parts/transmission.hpp>
-#include <hevsim/parts/two_motor_drive.hpp>
+#include <hevsim/parts/ultracapacitor.hpp>
 #include <hevsim/parts/wheels.hpp>
 
 #include <hevsim/powertrains/conventional.hpp>

@@ -64,7 +64,7 @@ eval ops("si_3p4", "4_1_2_lumina_hwfet_engine", "chevrolet_lumina_1996", "1996 C
 x1col = "genset.engine_rad_s"; y1col = "genset.engine_Nm"; on1col = "genset.fuel_W"
 eval ops("si_1p6", "4_2_2_futurecar97_hwfet_engine", "wvu_futurecar_1997", "1997 WVU FutureCar (series), HWFET: engine operating points")
 xcol = "shaft_rad_s"  # the parallel car's engine turns with the clutch shaft
-x1col = "coupler.shaft_rad_s"; y1col = "coupler.engine_Nm"; on1col = "coupler.fuel_W"
+x1col = "engine.engine_rad_s"; y1col = "engine.engine_Nm"; on1col = "engine.fuel_W"
 eval ops("si_1p6", "4_3_2_futurecar98_hwfet_engine", "wvu_futurecar_1998", "1998 WVU FutureCar (parallel), HWFET: engine operating points")
 xcol = "engine_rad_s"
 x1col = xcol; y1col = ycol; on1col = oncol
@@ -111,7 +111,7 @@ set ytics nomirror
 # The default trace's columns: pack power, engine power and SoC (named by part in a composition).
 energy(vehicle, num, ttl, bcol, ecol, scol) = sprintf('set output o("fig_%s.png"); set title "%s"; e = 0; plot d("%s_hwfet_default.csv") using "time_s":(e = e + column("%s") / 3.6e6) with lines lw 2 title "net pack energy (default)", "" using "time_s":(column("%s") / 1e5) with lines lc rgb "#999999" title "engine power (default)", "" using "time_s":(100 * column("%s")) axes x1y2 with lines lw 2 dt 2 title "SoC (default)", d("%s_hwfet_thesis.csv") using "time_s":(100 * column("soc")) axes x1y2 with lines lw 2 dt 3 title "SoC (thesis)"', num, ttl, vehicle, bcol, ecol, scol, vehicle)
 eval energy("wvu_futurecar_1997", "4_2_1_futurecar97_hwfet_energy", "1997 WVU FutureCar (series), HWFET", "battery.terminal_W", "genset.engine_W", "battery.soc")
-eval energy("wvu_futurecar_1998", "4_3_1_futurecar98_hwfet_energy", "1998 WVU FutureCar (parallel), HWFET", "battery.terminal_W", "coupler.engine_W", "battery.soc")
+eval energy("wvu_futurecar_1998", "4_3_1_futurecar98_hwfet_energy", "1998 WVU FutureCar (parallel), HWFET", "battery.terminal_W", "engine.engine_W", "battery.soc")
 
 # --- Prius component power and speed against time (figs 4.4.2, 4.4.3)
 prius = d("toyota_prius_1997_hwfet_thesis.csv")

@@ -50,8 +50,10 @@ struct fake_drive {
   double motor_ratio = 2.0;
 };
 struct fake_preview {
-  double shaft_rad_s = 200.0;
-  double shaft_W = 0.0;
+  fake_preview(double w = 200.0, double p = 0.0) : shaft_rad_s(w), shaft_W(p), in{w, p} {}
+  double shaft_rad_s;
+  double shaft_W;
+  parts::shaft in;  // the same shaft, as an engine_source's preview names it
 };
 
 /// What the manager reads of a step.
@@ -61,6 +63,18 @@ struct fake_view {
   const fake_drive& drive;
   fake_preview preview;
   double loads_W;
+  /// The machine "motor" on the shaft: 100 N·m at twice the shaft's speed.
+  template <parts::fixed_name N>
+  [[nodiscard]] parts::machine_window window() const noexcept {
+    parts::machine_window w;
+    w.shaft_rad_s = preview.shaft_rad_s;
+    w.speed_rad_s = preview.shaft_rad_s * drive.motor_ratio;
+    w.max_Nm = drive.motor.max_torque(w.speed_rad_s);
+    w.min_Nm = -w.max_Nm;
+    w.demand = preview.in;
+    w.turning = true;
+    return w;
+  }
 };
 
 struct fixture {

@@ -1,6 +1,5 @@
 // Parameter tests for the rule-based energy managers and schedules
-// (parts/control.hpp, parts/planetary_drive.hpp, parts/p2_drive.hpp,
-// parts/two_motor_drive.hpp, control/thermostat.hpp, control/load_following.hpp,
+// (parts/control.hpp, parts/planetary_drive.hpp, control/thermostat.hpp, control/load_following.hpp,
 // control/shift.hpp, control/cvt_ratio.hpp) and of the builder's
 // place_in_window (vehicle/build/sizing.hpp): for each parameter, its value moves
 // the manager's decision the way the parameter's definition says, at an
@@ -34,9 +33,7 @@
 #include <hevsim/core/units.hpp>
 #include <hevsim/io/json_data.hpp>
 #include <hevsim/parts/control.hpp>
-#include <hevsim/parts/p2_drive.hpp>
 #include <hevsim/parts/planetary_drive.hpp>
-#include <hevsim/parts/two_motor_drive.hpp>
 #include <hevsim/powertrains/power_split.hpp>
 #include <hevsim/vehicle/builder.hpp>
 
@@ -83,6 +80,11 @@ struct view {
   const Drive& drive;
   Preview preview;
   double loads_W;
+  /// A machine's window by name, where the hand-made drive has machines.
+  template <parts::fixed_name N>
+  [[nodiscard]] parts::machine_window window() const noexcept {
+    return drive.window(preview);
+  }
 };
 
 /// One step of a manager on a hand-made view.
@@ -111,13 +113,26 @@ parts::engine_switch just_stopped() { return {false, 0.0}; } // off, switched th
 struct flat_motor {
   [[nodiscard]] double max_torque(double) const noexcept { return 100.0; }
 };
+struct coupler_preview {
+  coupler_preview(double w = 200.0, double p = 0.0) : shaft_rad_s(w), shaft_W(p), in{w, p} {}
+  double shaft_rad_s;
+  double shaft_W;
+  parts::shaft in;  // the same shaft, as an engine_source's preview names it
+};
 struct coupler {
   flat_motor motor{};
   double motor_ratio = 2.0;  // motor speed 2 × shaft: 100 N·m × 400 rad/s = 40 kW at 200 rad/s
-};
-struct coupler_preview {
-  double shaft_rad_s = 200.0;
-  double shaft_W = 0.0;
+  /// The machine "motor" on the shaft, as a composition shows it to its manager.
+  [[nodiscard]] parts::machine_window window(const coupler_preview& p) const noexcept {
+    parts::machine_window w;
+    w.shaft_rad_s = p.shaft_rad_s;
+    w.speed_rad_s = p.shaft_rad_s * motor_ratio;
+    w.max_Nm = motor.max_torque(w.speed_rad_s);
+    w.min_Nm = -w.max_Nm;
+    w.demand = p.in;
+    w.turning = true;
+    return w;
+  }
 };
 
 // --- best_line_control's drive and preview ------------------------------------
@@ -423,7 +438,7 @@ TEST_CASE("best_line_control: each parameter of best_line_split moves the decisi
 }
 
 // =============================================================================
-// p2_control (parts/p2_drive.hpp)
+// p2_control (parts/control.hpp)
 // =============================================================================
 
 TEST_CASE("p2_control: each parameter moves the decision its way") {
@@ -509,7 +524,7 @@ TEST_CASE("p2_control: each parameter moves the decision its way") {
 }
 
 // =============================================================================
-// two_motor_control<best_efficiency_line> (parts/two_motor_drive.hpp)
+// two_motor_control<best_efficiency_line> (parts/control.hpp)
 // =============================================================================
 
 TEST_CASE("two_motor_control: each parameter moves the decision its way") {

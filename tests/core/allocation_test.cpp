@@ -2,8 +2,8 @@
 // a counting replacement of the global operator new counts every allocation
 // made while a flag is set, around the step loop (from the recorder's
 // begin() to its finish()) and around the whole simulate() call, for every
-// example vehicle and variant (bench/vehicles.hpp composes them as the
-// examples do).
+// example vehicle and variant (bench/thesis_vehicles.hpp lists them, composed
+// as the examples do).
 //
 // Replacing the global allocator affects the whole program, so this file is
 // built into its own test executable (hevsim_allocation_tests), not into
@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/vehicles.hpp"
+#include "bench/thesis_vehicles.hpp"
 
 namespace {
 

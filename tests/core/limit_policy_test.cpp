@@ -4,13 +4,13 @@
 #include <doctest/doctest.h>
 
 #include <hevsim/components/battery.hpp>
-#include <hevsim/components/electric_bus.hpp>
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/ledger.hpp>
 #include <hevsim/core/limit_policy.hpp>
 #include <hevsim/core/recorder.hpp>
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/simulate.hpp>
+#include <hevsim/thesis/electric_bus.hpp>
 
 #include <cstddef>
 #include <string>

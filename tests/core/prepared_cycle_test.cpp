@@ -12,6 +12,7 @@
 #include <string>
 
 #include "support/test_support.hpp"
+#include "support/thesis_vehicles.hpp"
 #include "support/vehicles.hpp"
 
 namespace {

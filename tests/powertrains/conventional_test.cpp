@@ -20,6 +20,7 @@
 #include <hevsim/io/cycle_io.hpp>
 #include <hevsim/io/json_data.hpp>
 #include <hevsim/powertrains/conventional.hpp>
+#include <hevsim/thesis/conventional.hpp>
 
 #include "support/vehicles.hpp"
 

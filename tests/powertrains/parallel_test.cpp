@@ -29,6 +29,7 @@
 #include <hevsim/io/cycle_io.hpp>
 #include <hevsim/io/json_data.hpp>
 #include <hevsim/powertrains/parallel.hpp>
+#include <hevsim/thesis/parallel.hpp>
 
 #include "support/vehicles.hpp"
 
@@ -135,7 +136,10 @@ std::string column(bool composed, const std::string& thesis_name) {
   if (thesis_name == "accel_mps2" || thesis_name == "brakes_W") return "wheels." + thesis_name;
   if (thesis_name == "battery_W") return "battery.terminal_W";
   if (thesis_name == "speed_mps" || thesis_name.rfind("sink_", 0) == 0) return thesis_name;
-  return "coupler." + thesis_name;
+  if (thesis_name == "motor_Nm") return "motor.torque_Nm";     // the machine on the shaft
+  if (thesis_name == "motor_elec_W") return "motor.electrical_W";
+  if (thesis_name == "clutch_slip_W") return "clutch.slip_W";  // the launch clutch
+  return "engine." + thesis_name;
 }
 
 drive_cycle ftp_with_soak() { return hevsim_test::ftp75_with_soak(); }
@@ -193,14 +197,14 @@ TEST_CASE("parallel default rules slip the clutch at launch by the hand-computed
   const double t_clutch = p_in / w_in;
   const double slip = t_clutch * (w_min - w_in);
   CHECK(slip == doctest::Approx(3463.5).epsilon(1e-3));
-  CHECK(o.point.drive.clutch_slip_W == doctest::Approx(slip).epsilon(1e-9));
+  CHECK(boost::hana::at_c<1>(o.point.chain).slip_W == doctest::Approx(slip).epsilon(1e-9));  // the launch clutch
   CHECK(o.flows.sinks.clutch == doctest::Approx(slip).epsilon(1e-9));
-  CHECK(o.point.drive.shaft_rad_s == doctest::Approx(w_min).epsilon(1e-12));
   // SoC 0.70 ≥ 0.60: engine off, so the motor (at 1.65·104.72 rad/s) turns the slipping shaft
   // with T·ω_shaft = P_in + slip = 5311 W.
   CHECK(o.point.drive.engine_W == 0.0);
-  CHECK(o.point.drive.motor_rad_s == doctest::Approx(1.65 * w_min).epsilon(1e-12));
-  CHECK(o.point.drive.motor_Nm * o.point.drive.motor_rad_s == doctest::Approx(t_clutch * w_min).epsilon(1e-9));
+  const auto& motor = boost::hana::at_c<2>(o.point.chain);  // the machine on the shaft
+  CHECK(motor.speed_rad_s == doctest::Approx(1.65 * w_min).epsilon(1e-12));
+  CHECK(motor.torque_Nm * motor.speed_rad_s == doctest::Approx(t_clutch * w_min).epsilon(1e-9));
   CHECK(std::abs(o.flows.residual()) < 1e-9 * p_w);
 }
 
@@ -214,7 +218,7 @@ TEST_CASE("parallel default rules record the launch slip in the trace") {
   const double p_in = wheel_W(1.0, 1.0) / (0.95 * 0.96);
   const double w_in = 1.0 / 0.33 * 3.9 * 3.083, w_min = 1000.0 * rpm_by_hand;
   const double slip = p_in / w_in * (w_min - w_in);
-  CHECK(rec.at(1, "coupler.clutch_slip_W") == doctest::Approx(slip).epsilon(1e-9));
+  CHECK(rec.at(1, "clutch.slip_W") == doctest::Approx(slip).epsilon(1e-9));
   CHECK(rec.at(1, "sink_clutch_W") == doctest::Approx(slip).epsilon(1e-9));
   CHECK(rec.at(0, "sink_clutch_W") == 0.0);  // at rest nothing crosses the clutch
   CHECK(r.ledger.sinks.clutch >= slip * c.dt_s);

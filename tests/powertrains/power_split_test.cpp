@@ -32,6 +32,7 @@
 #include <hevsim/io/cycle_io.hpp>
 #include <hevsim/io/json_data.hpp>
 #include <hevsim/powertrains/power_split.hpp>
+#include <hevsim/thesis/power_split.hpp>
 
 #include "support/vehicles.hpp"
 

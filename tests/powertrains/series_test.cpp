@@ -22,6 +22,8 @@
 #include <hevsim/io/json_data.hpp>
 #include <hevsim/powertrains/electric.hpp>
 #include <hevsim/powertrains/series.hpp>
+#include <hevsim/thesis/electric.hpp>
+#include <hevsim/thesis/series.hpp>
 
 #include "support/vehicles.hpp"
 

@@ -2,6 +2,7 @@
 // thesis rules) on random vehicles and random cycle segments; see
 // property_support.hpp.
 #include "property/property_support.hpp"
+#include "support/thesis_vehicles.hpp"
 
 using namespace hevsim_test;
 using namespace hevsim_test::property;

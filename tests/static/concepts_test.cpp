@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <hevsim/hevsim.hpp>
+#include <hevsim/thesis/conventional.hpp>
 
 #include <type_traits>
 

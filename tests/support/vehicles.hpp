@@ -1,7 +1,9 @@
 #pragma once
 // Whole vehicles for tests that need many of them (sweeps, property tests):
 // the thesis vehicles composed as examples/vehicles/*.hpp compose them, with
-// knobs to scale the body, engine, motor, final drive and pack. Component
+// knobs to scale the body, engine, motor, final drive and pack; their
+// thesis variants (the thesis's hand-written powertrains) are in
+// support/thesis_vehicles.hpp. Component
 // data are loaded once per test run and only read afterwards, so vehicles
 // can be built from several threads. Also: a bit-for-bit comparison of two
 // runs' results.
@@ -112,8 +114,6 @@ struct vehicle_knobs {
 using namespace hevsim;
 
 using conv_manual_default = conventional_vehicle<map_engine<linear_interp>, manual_gearbox_5, hysteresis_shift>;
-using conv_manual_thesis = conventional<map_engine<nearest_cell>, manual_gearbox_5, thesis_shift,
-                                        thesis_conventional_rules>;
 using conv_automatic_default = conventional_vehicle<map_engine<linear_interp>, automatic_gearbox_4, hysteresis_shift>;
 using conv_cvt_default = conventional_vehicle<map_engine<linear_interp>, pushbelt_cvt, best_efficiency_ratio>;
 /// A current CVT: a drag_cvt on the best-efficiency line behind a converter with lock-up, warm-up by temperature.
@@ -124,20 +124,12 @@ using conv_drag_cvt_default =
                     parts::no_control>;
 /// A current automatic: 8 speeds with drag and mesh losses behind a torque converter, warm-up by temperature.
 using conv_geared_default = geared_conventional_vehicle<map_engine<linear_interp>, spin_mesh_gearbox<8>, hysteresis_shift>;
-using conv_cvt_thesis =
-    conventional<map_engine<nearest_cell>, pushbelt_cvt, thesis_cvt_ratio, thesis_conventional_rules>;
 using series_default = series_hybrid<map_engine<linear_interp>, thesis_battery, manual_gearbox_5, least_power_gear>;
-using series_thesis = series<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift, thermostat,
-                             thesis_series_rules>;
 using parallel_default = parallel_hybrid<map_engine<linear_interp>, rint_battery, manual_gearbox_5, hysteresis_shift>;
 /// The builder's parallel hybrid: a box with drag and mesh losses, the efficient manager, warm-up by temperature.
 using parallel_efficient = parallel_hybrid<map_engine<linear_interp>, rint_battery, spin_mesh_gearbox<5>,
                                            hysteresis_shift, parts::efficient_parallel_control, thermal_warm_up>;
-using parallel_thesis = parallel<map_engine<nearest_cell>, thesis_battery, manual_gearbox_5, thesis_shift,
-                                 semi_load_following, thesis_parallel_rules>;
 using split_default = power_split_hybrid<map_engine<linear_interp>, map_motor, rint_battery>;
-using split_thesis = power_split<map_engine<nearest_cell>, fixed_efficiency_generator, thesis_battery,
-                                 rules_own_control, thesis_power_split_rules>;
 using bev_default = electric_vehicle<rint_battery, manual_gearbox_5, least_power_gear>;
 /// A fuel-cell hybrid: one reduction, the motor, the bus with the stack and a NiMH buffer.
 using fuel_cell_default =
@@ -146,15 +138,19 @@ using fuel_cell_default =
                     parts::dc_bus<rint_battery, parts::bus_accessories, parts::fuel_cell_stack>,
                     parts::fuel_cell_load_following>;
 /// A P2 parallel hybrid: 6-speed automatic, engine behind a disconnect clutch, motor on the gearbox input.
-using p2_default =
-    parts::composed<parts::wheels, parts::chain<parts::stepped_transmission<stepped_gearbox<6>, hysteresis_shift>>,
-                    parts::p2_drive<map_engine<linear_interp>>, parts::dc_bus<rint_battery, parts::bus_accessories>,
-                    parts::p2_control>;
-/// A two-motor series-parallel hybrid with a lock-up clutch.
-using two_motor_default =
-    parts::composed<parts::wheels, parts::chain<parts::stepped_transmission<stepped_gearbox<1>, least_power_gear>>,
-                    parts::two_motor_drive<map_engine<linear_interp>>, parts::dc_bus<rint_battery, parts::bus_accessories>,
-                    parts::two_motor_control<best_efficiency_line>>;
+using p2_default = parts::composed<
+    parts::wheels,
+    parts::chain<parts::stepped_transmission<stepped_gearbox<6>, hysteresis_shift>, parts::shaft_machine<"p2">,
+                 parts::disconnect_clutch>,
+    parts::engine_source<map_engine<linear_interp>>, parts::dc_bus<rint_battery, parts::bus_accessories>,
+    parts::p2_control>;
+/// A two-motor series-parallel hybrid: MG2 on the reduction, a lock-up gear and clutch, the engine with MG1.
+using two_motor_default = parts::composed<
+    parts::wheels,
+    parts::chain<parts::stepped_transmission<stepped_gearbox<1>, least_power_gear>, parts::shaft_machine<"mg2">,
+                 parts::fixed_ratio, parts::disconnect_clutch>,
+    parts::engine_generator_source<map_engine<linear_interp>>, parts::dc_bus<rint_battery, parts::bus_accessories>,
+    parts::two_motor_control<best_efficiency_line>>;
 
 namespace detail_vehicles {
 
@@ -166,15 +162,6 @@ inline double thesis_final_drive(double torque_axis_max_Nm) {
 }
 inline manual_gearbox_5 manual(double torque_axis_max_Nm, const vehicle_knobs& k) {
   return thesis_manual_gearbox(thesis_final_drive(torque_axis_max_Nm) * k.final_drive_scale);
-}
-/// The thesis shift with the code's manual thresholds (§4.3).
-inline thesis_shift thesis_manual_shift(double torque_ref_Nm) {
-  thesis_shift s;
-  s.torque_ref_Nm = torque_ref_Nm;
-  s.overspeed_rpm = 6000.0;
-  s.k_high = 0.8;
-  s.k_low = 0.7;
-  return s;
 }
 inline double top_rpm(const engine_map_data& d) { return units::to_rpm(d.speed_rad_s[d.speed_rad_s.size() - 1]); }
 
@@ -194,10 +181,23 @@ inline map_motor uqm_motor(const vehicle_knobs& k) {
   return map_motor(scale_torque(shared_vehicle_data().uqm, k.motor_scale));
 }
 
+/// What both FutureCars are built from: the UQM motor, the base motor's
+/// top torque (it picks the final drive) and the Saturn map at 1.6 L.
+struct futurecar_parts {
+  map_motor motor;
+  double tmax;
+  engine_map_data engine;
+};
+inline futurecar_parts futurecar(const vehicle_knobs& k) {
+  return {uqm_motor(k), shared_vehicle_data().uqm.torque_Nm.maxCoeff(),
+          scale_displacement(shared_vehicle_data().saturn, 1.6 * k.engine_scale)};
+}
+
 }  // namespace detail_vehicles
 
 // ---------------------------------------------------------------------------
-// Builders. Base vehicles: the default knobs below each builder's name.
+// Builders. Base vehicles: the default knobs below each builder's name. The
+// templates' thesis specializations are in support/thesis_vehicles.hpp.
 // ---------------------------------------------------------------------------
 
 /// 1996 VW Passat TDI: 1474 kg, Cd 0.34, A 1.9 m², μ 0.0065, 1.9 L TDI.
@@ -207,14 +207,9 @@ template <class PT>
 PT make_conv_manual(const vehicle_knobs& k) {
   using namespace detail_vehicles;
   const engine_map_data d = scale_displacement(shared_vehicle_data().tdi, 1.9 * k.engine_scale);
-  if constexpr (std::is_same_v<PT, conv_manual_default>) {
-    conventional_vehicle_params<hysteresis_shift> p{"passat", k.body, k.accessory_W, {}, {}};
-    p.shift.overspeed_rpm = top_rpm(d);
-    return make_conventional_vehicle(p, map_engine<linear_interp>(d, {idle}), manual(d.torque_Nm.maxCoeff(), k));
-  } else {
-    typename PT::params p{"passat", k.body, k.accessory_W, thesis_manual_shift(d.torque_Nm.maxCoeff()), {}, {}};
-    return PT(p, typename PT::engine_type(d, {idle}), manual(d.torque_Nm.maxCoeff(), k));
-  }
+  conventional_vehicle_params<hysteresis_shift> p{"passat", k.body, k.accessory_W, {}, {}};
+  p.shift.overspeed_rpm = top_rpm(d);
+  return make_conventional_vehicle(p, map_engine<linear_interp>(d, {idle}), manual(d.torque_Nm.maxCoeff(), k));
 }
 
 /// 1996 Chevrolet Lumina: 1500 kg, Cd 0.30, A 2.05 m², μ 0.0075, Saturn map at 3.4 L, 4-speed automatic.
@@ -293,13 +288,6 @@ inline conv_cvt_default make_conv_cvt_default(const vehicle_knobs& k) {
                                                          best_efficiency_ratio(engine), {}},
       engine, pushbelt_cvt(shared_vehicle_data().justy, {}));
 }
-inline conv_cvt_thesis make_conv_cvt_thesis(const vehicle_knobs& k) {
-  const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 1.9 * k.engine_scale);
-  thesis_cvt_ratio ratio;
-  ratio.torque_ref_Nm = d.torque_Nm.maxCoeff();
-  return {{"saturn_cvt", k.body, k.accessory_W, ratio, {}, {}}, map_engine<nearest_cell>(d, {detail_vehicles::idle}),
-          pushbelt_cvt(shared_vehicle_data().justy, {})};
-}
 
 /// 1997 WVU FutureCar (series): 1800 kg, Cd 0.30, A 2.05 m², μ 0.005, Saturn map at 1.6 L, UQM motor, thesis pack.
 inline vehicle_knobs futurecar97_knobs() {
@@ -311,19 +299,12 @@ inline vehicle_knobs futurecar97_knobs() {
 template <class PT>
 PT make_series(const vehicle_knobs& k) {
   using namespace detail_vehicles;
-  const map_motor motor = uqm_motor(k);
-  const double tmax = shared_vehicle_data().uqm.torque_Nm.maxCoeff();  // the base motor picks the final drive
-  const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 1.6 * k.engine_scale);
+  const auto [motor, tmax, d] = futurecar(k);
   series_common common;
   common.initial_soc = k.initial_soc;
-  if constexpr (std::is_same_v<PT, series_default>) {
-    const series_hybrid_params<least_power_gear> p{"futurecar97", k.body, k.accessory_W, common,
-                                                   least_power_gear{common.motor_ratio}, {}, {}};
-    return make_series_hybrid(p, map_engine<linear_interp>(d, {idle}), motor, thesis_pack(0.52, k), manual(tmax, k));
-  } else {
-    typename PT::params p{"futurecar97", k.body, k.accessory_W, common, thesis_manual_shift(tmax), {}, {}, {}};
-    return PT(p, typename PT::engine_type(d, {idle}), motor, thesis_pack(0.52, k), manual(tmax, k));
-  }
+  const series_hybrid_params<least_power_gear> p{"futurecar97", k.body, k.accessory_W, common,
+                                                 least_power_gear{common.motor_ratio}, {}, {}};
+  return make_series_hybrid(p, map_engine<linear_interp>(d, {idle}), motor, thesis_pack(0.52, k), manual(tmax, k));
 }
 
 /// The FutureCar 1997 as a battery EV (no engine), with 27 Hawker Genesis 12 Ah modules.
@@ -411,8 +392,9 @@ inline p2_default make_p2(const vehicle_knobs& k) {
   fit_soc_levels(control, k);
   return {{"p2", k.body, k.initial_soc},
           parts::wheels{},
-          parts::chain(parts::stepped_transmission<stepped_gearbox<6>, hysteresis_shift>{gb, shift}),
-          parts::p2_drive<map_engine<linear_interp>>{engine, motor, 1.0, {}},
+          parts::chain(parts::stepped_transmission<stepped_gearbox<6>, hysteresis_shift>{gb, shift},
+                       parts::shaft_machine<"p2">{motor}, parts::disconnect_clutch{}),
+          parts::engine_source<map_engine<linear_interp>>{engine},
           parts::dc_bus(measured_pack(shared_vehicle_data().nimh, 40, k), parts::bus_accessories{k.accessory_W}),
           control};
 }
@@ -431,9 +413,10 @@ inline two_motor_default make_two_motor(const vehicle_knobs& k) {
   return {{"two_motor", k.body, k.initial_soc},
           parts::wheels{},
           parts::chain(parts::stepped_transmission<stepped_gearbox<1>, least_power_gear>{
-              stepped_gearbox<1>{{1.0}, {0.0}, {0.97}, reduction, 1.0}, least_power_gear{1.0}}),
-          parts::two_motor_drive<map_engine<linear_interp>>{engine, mg1, mg2, 2000.0 * units::rpm / mg2_at_100, 1.0,
-                                                            engine.max_speed(), {}},
+                           stepped_gearbox<1>{{1.0}, {0.0}, {0.97}, reduction, 1.0}, least_power_gear{1.0}},
+                       parts::shaft_machine<"mg2">{mg2}, parts::fixed_ratio{2000.0 * units::rpm / mg2_at_100},
+                       parts::disconnect_clutch{}),
+          parts::engine_generator_source<map_engine<linear_interp>>{engine, mg1, 1.0, engine.max_speed(), {}},
           parts::dc_bus(measured_pack(v.nimh, 40, k), parts::bus_accessories{k.accessory_W}),
           control};
 }
@@ -445,20 +428,13 @@ inline vehicle_knobs futurecar98_knobs() { return {body(1584, 0.31, 2.05, 0.0065
 template <class PT>
 PT make_parallel(const vehicle_knobs& k) {
   using namespace detail_vehicles;
-  const map_motor motor = uqm_motor(k);
-  const double tmax = shared_vehicle_data().uqm.torque_Nm.maxCoeff();
-  const engine_map_data d = scale_displacement(shared_vehicle_data().saturn, 1.6 * k.engine_scale);
+  const auto [motor, tmax, d] = futurecar(k);
   parallel_common common;
   common.initial_soc = k.initial_soc;
-  if constexpr (std::is_same_v<PT, parallel_thesis>) {
-    typename PT::params p{"futurecar98", k.body, k.accessory_W, common, thesis_manual_shift(tmax), {}, {}, {}};
-    return PT(p, map_engine<nearest_cell>(d, {idle}), motor, thesis_pack(0.52, k), manual(tmax, k));
-  } else {
-    parallel_hybrid_params<hysteresis_shift> p{"futurecar98", k.body, k.accessory_W, common, {}, {}, {}};
-    p.shift.overspeed_rpm = units::to_rpm(motor.max_speed()) / common.motor_ratio;  // keep the motor in its map
-    return make_parallel_hybrid(p, map_engine<linear_interp>(d, {idle}), motor,
-                                measured_pack(shared_vehicle_data().hawker, 27, k), manual(tmax, k));
-  }
+  parallel_hybrid_params<hysteresis_shift> p{"futurecar98", k.body, k.accessory_W, common, {}, {}, {}};
+  p.shift.overspeed_rpm = units::to_rpm(motor.max_speed()) / common.motor_ratio;  // keep the motor in its map
+  return make_parallel_hybrid(p, map_engine<linear_interp>(d, {idle}), motor,
+                              measured_pack(shared_vehicle_data().hawker, 27, k), manual(tmax, k));
 }
 
 /// The FutureCar's parts with the builder's parallel choices: the manual's
@@ -515,23 +491,6 @@ inline split_default make_split_default(const vehicle_knobs& k) {
   return make_power_split_hybrid(power_split_hybrid_params<>{"prius_measured", k.body, k.accessory_W, common, control, {}},
                                  engine, map_motor(v.prius_mg1), map_motor(scale_torque(v.prius_mg2, k.motor_scale)),
                                  detail_vehicles::measured_pack(v.nimh, 40, k));
-}
-
-/// 1997 Toyota Prius in the thesis configuration: 1200 kg, Cd 0.30, A 1.9 m², μ 0.0055, Saturn map at 1.5 L,
-/// UQM map ÷ 3 as MG2, the thesis alternator as MG1, thesis pack with 0.28 Ω.
-inline vehicle_knobs prius_thesis_knobs() { return {body(1200, 0.30, 1.9, 0.0055)}; }
-
-inline split_thesis make_split_thesis(const vehicle_knobs& k) {
-  const vehicle_data& v = shared_vehicle_data();
-  const engine_map_data d = scale_displacement(v.saturn, 1.5 * k.engine_scale);
-  power_split_common common;
-  common.planetary = {50, 100, 1.0};
-  common.final_drive_ratio = 2.15 * k.final_drive_scale;
-  common.initial_soc = k.initial_soc;
-  common.engine_max_speed_rad_s = d.speed_rad_s.maxCoeff();
-  return {{"prius_thesis", k.body, k.accessory_W, common, {}, {}, {}},
-          map_engine<nearest_cell>(d, {detail_vehicles::idle}), fixed_efficiency_generator{0.90, 0.98, 1.0},
-          map_motor(scale_torque(v.uqm, k.motor_scale / 3.0)), detail_vehicles::thesis_pack(0.28, k)};
 }
 
 // ---------------------------------------------------------------------------

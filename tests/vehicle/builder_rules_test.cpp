@@ -473,9 +473,10 @@ TEST_CASE("builder rules: a parallel hybrid's motor ratio is motor top speed ove
       "battery": {"energy_kWh": 1.5})")),
                                         data_dir);
   const auto& car_ = std::get<parallel_car<6>>(b.powertrain);
-  CHECK(car_.drive().motor.max_speed() == doctest::Approx(12000.0 * rad_s_per_rpm));
-  CHECK(sampled_peak_power(car_.drive().motor) == doctest::Approx(40000.0).epsilon(2e-3));
-  CHECK(car_.drive().motor_ratio == doctest::Approx(12000.0 / 5500.0).epsilon(1e-5));
+  const auto& motor = car_.shaft_part<2>();  // gearbox, launch clutch, the motor on the shaft
+  CHECK(motor.machine.max_speed() == doctest::Approx(12000.0 * rad_s_per_rpm));
+  CHECK(sampled_peak_power(motor.machine) == doctest::Approx(40000.0).epsilon(2e-3));
+  CHECK(motor.ratio == doctest::Approx(12000.0 / 5500.0).epsilon(1e-5));
   // The engine's overspeed in the shift schedule: its map's top, 5500 rpm.
   CHECK(car_.shaft_part<0>().shift.overspeed_rpm == doctest::Approx(5500.0).epsilon(1e-5));
 }

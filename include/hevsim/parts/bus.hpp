@@ -8,9 +8,10 @@
 ///
 /// A bus part is a load (`bus_W(ctx, state, io)`, no command) or a source
 /// (`bus_W(ctx, state, command, io)`: the energy manager's command), and
-/// returns the power it draws from the bus (W; < 0 when it supplies).
+/// returns the power it draws from the bus (W; < 0 when it supplies); or a
+/// storage beside the battery (`take(ctx, state, demand, io)`, BusStorage).
 /// Loads are summed before the controller is asked (it may follow them),
-/// sources after.
+/// sources after, then the storages take their shares.
 #include <boost/hana/define_struct.hpp>
 #include <boost/hana/tuple.hpp>
 #include <boost/hana/at.hpp>
@@ -44,6 +45,17 @@ struct bus_accessories {
 template <class P>
 concept BusLoad = requires(const P& p, const step_context& ctx, state_of<P>& s, part_io<P> io) {
   { p.bus_W(ctx, s, io) } noexcept -> std::convertible_to<double>;
+};
+
+/// A storage on the bus beside the battery (an ultracapacitor): offered the
+/// bus's demand once the drive, the loads and the sources are summed (W,
+/// > 0 discharging), it takes a share by its own law within its window and
+/// returns what it delivers (< 0 absorbs); the battery settles the rest,
+/// delivering exactly that unless it is limited (then what it cannot is not
+/// delivered, or braked). Storages are offered the demand in the order given.
+template <class P>
+concept BusStorage = requires(const P& p, const step_context& ctx, state_of<P>& s, double demand_W, part_io<P> io) {
+  { p.take(ctx, s, demand_W, io) } noexcept -> std::convertible_to<double>;
 };
 
 /// The battery on the bus and what settles there. `Parts` are the loads and

@@ -22,6 +22,7 @@
 /// signals named `<part>.<signal>`, and the lines a part declares for
 /// itself are integrated as `<part>.<line>`.
 #include <boost/hana/at.hpp>
+#include <boost/hana/for_each.hpp>
 #include <boost/hana/tuple.hpp>
 
 #include <array>
@@ -41,6 +42,7 @@
 #include <hevsim/parts/bus.hpp>
 #include <hevsim/parts/control.hpp>
 #include <hevsim/parts/part.hpp>
+#include <hevsim/parts/sources.hpp>
 #include <hevsim/parts/wheels.hpp>
 
 namespace hevsim::parts {
@@ -87,7 +89,7 @@ concept BusSource = requires(const P& p, const step_context& ctx, state_of<P>& s
 };
 
 template <class P>
-concept BusPart = NamedPart<P> && (BusLoad<P> || BusSource<P>);
+concept BusPart = NamedPart<P> && (BusLoad<P> || BusSource<P> || BusStorage<P>);
 
 /// Vehicle-level parameters of a composed powertrain.
 struct composed_params {
@@ -109,11 +111,14 @@ class composed<Wheels, chain<Shaft...>, Drive_, dc_bus<B, BusParts...>, Control,
   static_assert(Drive<Drive_>, "the drive must model Drive: a name, mover(), preview(ctx, shaft) noexcept and "
                                "solve(ctx, state, preview, command, driveline, io) noexcept -> bus power");
   static_assert((BusPart<BusParts> && ...),
-                "every bus part must be a BusLoad (bus_W(ctx, state, io)) or a BusSource (bus_W(ctx, state, "
-                "command, io)) with a name");
+                "every bus part must be a BusLoad (bus_W(ctx, state, io)), a BusSource (bus_W(ctx, state, "
+                "command, io)) or a BusStorage (take(ctx, state, demand_W, io)) with a name");
 
   using bus_type = dc_bus<B, BusParts...>;
   static constexpr std::size_t n_chain = sizeof...(Shaft);
+  /// Machines on the shaft that the manager commands (sources.hpp).
+  static constexpr std::size_t n_sources = (std::size_t{0} + ... + std::size_t{ShaftSource<Shaft>});
+  static constexpr std::size_t no_balance = n_chain;  ///< no machine balances: the drive meets the rest
   static constexpr std::size_t n_bus = sizeof...(BusParts);
   // Book indices: wheels, chain..., drive, bus parts..., battery, controller.
   static constexpr std::size_t i_drive = 1 + n_chain;
@@ -124,6 +129,8 @@ class composed<Wheels, chain<Shaft...>, Drive_, dc_bus<B, BusParts...>, Control,
  public:
   using acceleration = Accel;
   using params = composed_params;
+  /// The commands a manager may return, by source name (sources.hpp).
+  using commands_type = source_commands<Drive_, Shaft...>;
 
   struct state_type {
     boost::hana::tuple<state_of<Shaft>...> chain{};
@@ -195,24 +202,60 @@ class composed<Wheels, chain<Shaft...>, Drive_, dc_bus<B, BusParts...>, Control,
     /// The chain solved again for `wheel_W` at the wheels (the gear kept);
     /// returns the new demand at the drive's shaft.
     shaft resolve(double wheel_W) noexcept {
-      return pt_.resolve_chain_(ctx_, s_, shaft{wheel_.speed_rad_s, wheel_W}, flows_,
+      return pt_.resolve_until_(ctx_, s_, shaft{wheel_.speed_rad_s, wheel_W}, flows_, cmds_, n_chain,
                                 std::index_sequence_for<Shaft...>{});
     }
     /// The chain carries nothing (a clutch at the drive open, or no drive
     /// at all): its parts book no loss; what the wheels ask is the drive's
     /// to book (not delivered, or braked).
     void disengage() noexcept { pt_.free_chain_(flows_, std::index_sequence_for<Shaft...>{}); }
+    /// For a drive whose source sits behind a balancing machine (an
+    /// engine_source): its source offers `offer_W` at the chain's end
+    /// (`coupled`: through closed clutches; not coupled, the parts between
+    /// carry nothing); the balancing machine takes the rest of its place's
+    /// demand, cutting the offer where it cannot absorb a charge. Returns
+    /// what the drive's source then delivers at the chain's end, W.
+    double supply(double offer_W, bool coupled, step_book& b) noexcept {
+      return pt_.supply_(ctx_, s_, cmds_, wheel_, flows_, offer_W, coupled, b);
+    }
 
    private:
     friend class composed;
     using flows_type = boost::hana::tuple<typename Shaft::flow_type...>;
-    driveline(const composed& pt, const step_context& ctx, const state_type& s, shaft wheel, flows_type& flows)
-        : pt_(pt), ctx_(ctx), s_(s), wheel_(wheel), flows_(flows) {}
+    driveline(const composed& pt, const step_context& ctx, const state_type& s, shaft wheel, flows_type& flows,
+              const commands_type* cmds = nullptr)
+        : pt_(pt), ctx_(ctx), s_(s), wheel_(wheel), flows_(flows), cmds_(cmds) {}
     const composed& pt_;
     const step_context& ctx_;
     const state_type& s_;
     shaft wheel_;
     flows_type& flows_;
+    const commands_type* cmds_;  ///< the step's commands, once given (sources on the shaft)
+  };
+
+  /// The chain on the wheel side of a balancing machine at `end` (its
+  /// parts 0 … end−1), as limit_at_wheels sees a chain.
+  class wheel_side {
+   public:
+    static constexpr bool affine_losses = driveline::affine_losses;
+    [[nodiscard]] double wheel_W() const noexcept { return wheel_.power_W; }
+    shaft resolve(double wheel_W) noexcept {
+      return pt_.resolve_until_(ctx_, s_, shaft{wheel_.speed_rad_s, wheel_W}, flows_, cmds_, end_,
+                                std::index_sequence_for<Shaft...>{});
+    }
+
+   private:
+    friend class composed;
+    wheel_side(const composed& pt, const step_context& ctx, const state_type& s, shaft wheel,
+               typename driveline::flows_type& flows, const commands_type* cmds, std::size_t end)
+        : pt_(pt), ctx_(ctx), s_(s), wheel_(wheel), flows_(flows), cmds_(cmds), end_(end) {}
+    const composed& pt_;
+    const step_context& ctx_;
+    const state_type& s_;
+    shaft wheel_;
+    typename driveline::flows_type& flows_;
+    const commands_type* cmds_;
+    std::size_t end_;
   };
 
   /// @throws data_error if the body, the initial SoC or a part's parameters are out of range.
@@ -236,6 +279,15 @@ class composed<Wheels, chain<Shaft...>, Drive_, dc_bus<B, BusParts...>, Control,
   [[nodiscard]] state_type initial_state(const drive_cycle&) const noexcept {
     state_type s;
     s.battery.soc = p_.initial_soc;
+    // A bus part whose state starts from its parameters (an ultracapacitor's voltage).
+    [&]<std::size_t... I>(std::index_sequence<I...>) {
+      [[maybe_unused]] auto one = [&](auto i) {
+        constexpr std::size_t k = decltype(i)::value;
+        const auto& part = boost::hana::at_c<k>(bus_.parts);
+        if constexpr (requires { part.initial_state(); }) boost::hana::at_c<k>(s.bus) = part.initial_state();
+      };
+      (one(std::integral_constant<std::size_t, I>{}), ...);
+    }(std::index_sequence_for<BusParts...>{});
     return s;
   }
 
@@ -257,19 +309,54 @@ class composed<Wheels, chain<Shaft...>, Drive_, dc_bus<B, BusParts...>, Control,
     driveline dl(*this, ctx, s, wheel, flows);
 
     // 3.–4. The drive's window, the loads, the manager's command.
-    const auto preview = drive_.preview(ctx, demand);
+    auto preview = drive_.preview(ctx, demand);
     double loads_W = 0.0;
     bus_loads_(ctx, s, loads_W, out, std::index_sequence_for<BusParts...>{});
-    using view_type = control_view<Drive_, std::remove_cvref_t<decltype(preview)>>;
-    static_assert(EnergyManager<Control, view_type>,
-                  "the controller must model EnergyManager: command(state, control_view) noexcept -> source_command");
-    const view_type view{ctx, s.battery.soc, demand, drive_, preview, loads_W};
-    const source_command cmd = control_.command(s.control, view);
-
-    // 5. The drive, the sources, the battery.
-    double bus_W = drive_.solve(ctx, s.drive, preview, cmd, dl, io<i_drive, Drive_>(out, out.point.drive)) + loads_W;
+    source_command cmd;
+    double bus_W = loads_W;
+    if constexpr (n_sources == 0) {
+      using view_type = control_view<Drive_, std::remove_cvref_t<decltype(preview)>>;
+      static_assert(EnergyManager<Control, view_type>,
+                    "the controller must model EnergyManager: command(state, control_view) noexcept -> source_command");
+      const view_type view{ctx, s.battery.soc, demand, drive_, preview, loads_W};
+      cmd = control_.command(s.control, view);
+      // 5. The drive, the sources, the battery.
+      bus_W += drive_.solve(ctx, s.drive, preview, cmd, dl, io<i_drive, Drive_>(out, out.point.drive));
+    } else {
+      // The shaft's sources: their windows, the manager's commands by name.
+      using sources_type = sources_view<Drive_, Shaft...>;
+      sources_type sources;
+      windows_(ctx, wheel, flows, sources, std::index_sequence_for<Shaft...>{});
+      sources.storage_discharge_W = bus_.battery.max_discharge_W(s.battery);
+      if constexpr (requires { bus_.battery.max_charge_W(s.battery); })
+        sources.storage_charge_W = bus_.battery.max_charge_W(s.battery);
+      else
+        sources.storage_charge_W = -std::numeric_limits<double>::infinity();
+      using view_type = control_view<Drive_, std::remove_cvref_t<decltype(preview)>, sources_type>;
+      static_assert(EnergyManager<Control, view_type>,
+                    "the controller must model EnergyManager: command(state, control_view) noexcept -> "
+                    "source_command or the view's commands()");
+      const view_type view{ctx, s.battery.soc, demand, drive_, preview, loads_W, &sources};
+      commands_type cmds = sources.defaults;
+      if constexpr (std::same_as<decltype(control_.command(s.control, view)), source_command>)
+        cmds.drive = control_.command(s.control, view);
+      else
+        cmds = control_.command(s.control, view);
+      cmd = cmds.drive;
+      // Commanded torques change the demand behind them: the chain solved
+      // again with them, and the drive's window at its new demand.
+      if (torque_before_balance_(cmds)) {
+        const shaft again = resolve_until_(ctx, s, wheel, flows, &cmds, n_chain, std::index_sequence_for<Shaft...>{});
+        preview = drive_.preview(ctx, again);
+      }
+      driveline cdl(*this, ctx, s, wheel, flows, &cmds);
+      // 5. The drive, the sources, the battery.
+      bus_W += drive_.solve(ctx, s.drive, preview, cmd, cdl, io<i_drive, Drive_>(out, out.point.drive));
+      bus_W += chain_bus_W_(flows, std::index_sequence_for<Shaft...>{});
+    }
     book_chain_(flows, out, std::index_sequence_for<Shaft...>{});
     bus_sources_(ctx, s, cmd, bus_W, out, std::index_sequence_for<BusParts...>{});
+    bus_storages_(ctx, s, bus_W, out, std::index_sequence_for<BusParts...>{});
     bus_.settle(ctx, s.battery, bus_W, io<i_battery, bus_type>(out, out.point.battery));
     if constexpr (requires { drive_.settled(0.0, io<i_drive, Drive_>(out, out.point.drive)); })
       drive_.settled(out.point.battery.terminal_W, io<i_drive, Drive_>(out, out.point.drive));
@@ -358,15 +445,29 @@ class composed<Wheels, chain<Shaft...>, Drive_, dc_bus<B, BusParts...>, Control,
     (one(std::integral_constant<std::size_t, I>{}), ...);
     return demand;
   }
-  // Again at another wheel power, the configuration kept; what a part
-  // reported in the first solve it still reports.
+  // One part solved for the demand at its wheel side: a source with its
+  // command once there is one, else as in the first solve.
+  template <std::size_t K>
+  [[nodiscard]] auto solve_part_(const step_context& ctx, const state_type& s, const shaft& demand,
+                                 const commands_type* cmds) const noexcept {
+    using P = std::tuple_element_t<K, std::tuple<Shaft...>>;
+    const auto& part = boost::hana::at_c<K>(chain_.parts);
+    if constexpr (ShaftSource<P>) {
+      if (cmds != nullptr) return part.solve(ctx, boost::hana::at_c<K>(s.chain), demand, cmds->chain[K]);
+    }
+    return part.solve(ctx, boost::hana::at_c<K>(s.chain), demand);
+  }
+  // Again at another wheel power (parts 0 … end−1), the configuration kept;
+  // what a part reported in the first solve it still reports.
   template <std::size_t... I>
-  shaft resolve_chain_(const step_context& ctx, const state_type& s, shaft demand,
-                       typename driveline::flows_type& flows, std::index_sequence<I...>) const noexcept {
+  shaft resolve_until_(const step_context& ctx, const state_type& s, shaft demand,
+                       typename driveline::flows_type& flows, const commands_type* cmds, std::size_t end,
+                       std::index_sequence<I...>) const noexcept {
     auto one = [&](auto i) {
       constexpr std::size_t k = decltype(i)::value;
+      if (k >= end) return;
       const auto& part = boost::hana::at_c<k>(chain_.parts);
-      auto f = part.solve(ctx, boost::hana::at_c<k>(s.chain), demand);
+      auto f = solve_part_<k>(ctx, s, demand, cmds);
       if constexpr (requires { part.carry_events(boost::hana::at_c<k>(flows), f); })
         part.carry_events(boost::hana::at_c<k>(flows), f);
       boost::hana::at_c<k>(flows) = f;
@@ -374,6 +475,176 @@ class composed<Wheels, chain<Shaft...>, Drive_, dc_bus<B, BusParts...>, Control,
     };
     (one(std::integral_constant<std::size_t, I>{}), ...);
     return demand;
+  }
+
+  // ---- Sources on the shaft (sources.hpp) ----
+  static constexpr std::array<bool, n_chain> is_source_{ShaftSource<Shaft>...};
+  // The first clutch that opens while the drive's source is not coupled (parts/clutch.hpp), or n_chain.
+  static constexpr std::size_t first_clutch_ = [] {
+    constexpr std::array<bool, n_chain> opens{detail::opens_with_source<Shaft>()...};
+    for (std::size_t k = 0; k < n_chain; ++k)
+      if (opens[k]) return k;
+    return n_chain;
+  }();
+
+  // Whether a clutch among parts 0 … b−1 is open by its own law (a launch clutch below its speed).
+  template <std::size_t... I>
+  static bool open_before_(const typename driveline::flows_type& flows, std::size_t b,
+                           std::index_sequence<I...>) noexcept {
+    bool open = false;
+    [[maybe_unused]] auto one = [&](auto i) {
+      constexpr std::size_t k = decltype(i)::value;
+      using P = std::tuple_element_t<k, std::tuple<Shaft...>>;
+      if constexpr (detail::opens_with_source<P>())
+        if (k < b && !boost::hana::at_c<k>(flows).closed) open = true;
+    };
+    (one(std::integral_constant<std::size_t, I>{}), ...);
+    return open;
+  }
+  // The demand at part k's wheel side: the wheels' for the first part.
+  template <std::size_t... I>
+  static shaft wheel_side_of_(const shaft& wheel, const typename driveline::flows_type& flows, std::size_t k,
+                              std::index_sequence<I...>) noexcept {
+    shaft r = wheel;
+    ((I + 1 == k ? (r = boost::hana::at_c<I>(flows).in, 0) : 0), ...);
+    return r;
+  }
+  template <std::size_t... I>
+  void windows_(const step_context& ctx, const shaft& wheel, const typename driveline::flows_type& flows,
+                sources_view<Drive_, Shaft...>& v, std::index_sequence<I...>) const noexcept {
+    auto one = [&](auto i) {
+      constexpr std::size_t k = decltype(i)::value;
+      using P = std::tuple_element_t<k, std::tuple<Shaft...>>;
+      if constexpr (ShaftSource<P>) {
+        const auto& part = boost::hana::at_c<k>(chain_.parts);
+        v.windows[k] = part.window(ctx, wheel_side_of_(wheel, flows, k, std::index_sequence_for<Shaft...>{}));
+        v.defaults.chain[k] = part.default_command(v.windows[k]);
+      }
+    };
+    (one(std::integral_constant<std::size_t, I>{}), ...);
+  }
+  // The machine that balances (the first commanded to), or no_balance.
+  static std::size_t balance_index_(const commands_type& c) noexcept {
+    for (std::size_t k = 0; k < n_chain; ++k)
+      if (is_source_[k] && c.chain[k].what == machine_command::kind::balance) return k;
+    return no_balance;
+  }
+  static bool torque_before_balance_(const commands_type& c) noexcept {
+    const std::size_t b = balance_index_(c);
+    for (std::size_t k = 0; k < b; ++k)
+      if (is_source_[k] && c.chain[k].what == machine_command::kind::torque) return true;
+    return false;
+  }
+  template <std::size_t... I>
+  static double chain_bus_W_(const typename driveline::flows_type& flows, std::index_sequence<I...>) noexcept {
+    double w = 0.0;
+    auto one = [&](auto i) {
+      constexpr std::size_t k = decltype(i)::value;
+      using P = std::tuple_element_t<k, std::tuple<Shaft...>>;
+      if constexpr (ShaftSource<P>) w += P::bus_W(boost::hana::at_c<k>(flows));
+    };
+    (one(std::integral_constant<std::size_t, I>{}), ...);
+    return w;
+  }
+  // Part k carried backward: the wheel-side power whose source-side demand
+  // is `in_W` (proportion, exact for losses proportional to the power; one
+  // secant step through a drag).
+  template <std::size_t K>
+  double forward_through_(const step_context& ctx, const state_type& s, const shaft& wheel,
+                          const typename driveline::flows_type& flows, const commands_type* cmds,
+                          double in_W) const noexcept {
+    using P = std::tuple_element_t<K, std::tuple<Shaft...>>;
+    if (in_W == 0.0) return 0.0;
+    const double w = wheel_side_of_(wheel, flows, K, std::index_sequence_for<Shaft...>{}).speed_rad_s;
+    const double in0 = solve_part_<K>(ctx, s, {w, in_W}, cmds).in.power_W;
+    if (in0 == 0.0) return 0.0;  // the part carries nothing (open)
+    double x = in_W * (in_W / in0);
+    if constexpr (detail::has_affine_losses<P>()) {
+      const double in1 = solve_part_<K>(ctx, s, {w, x}, cmds).in.power_W;
+      if (in1 != in0) x += (in_W - in1) * (x - in_W) / (in1 - in0);
+    }
+    return x;
+  }
+  // The drive's offer carried from the chain's end to the balancing machine
+  // at `b`: through each part behind it, adding what commanded machines
+  // put on the shaft.
+  template <std::size_t... I>
+  double offer_at_(const step_context& ctx, const state_type& s, const shaft& wheel,
+                   const typename driveline::flows_type& flows, const commands_type* cmds, std::size_t b,
+                   double offer_W, std::index_sequence<I...>) const noexcept {
+    double p = offer_W;
+    auto one = [&](auto i) {
+      constexpr std::size_t k = n_chain - 1 - decltype(i)::value;  // from the drive's end
+      using P = std::tuple_element_t<k, std::tuple<Shaft...>>;
+      if (k <= b) return;
+      if constexpr (ShaftSource<P>) p += boost::hana::at_c<k>(flows).shaft_W;
+      else p = forward_through_<k>(ctx, s, wheel, flows, cmds, p);
+    };
+    (one(std::integral_constant<std::size_t, I>{}), ...);
+    return p;
+  }
+  // Settles a balancing machine at `b` against the drive's offer (see
+  // driveline::supply); returns what the drive's source delivers.
+  template <std::size_t... I>
+  double settle_balance_(const step_context& ctx, const state_type& s, const commands_type* cmds, shaft wheel,
+                         typename driveline::flows_type& flows, std::size_t b, double offer_W, bool coupled,
+                         step_book& bk, std::index_sequence<I...> seq) const noexcept {
+    // A clutch on the balancing machine's wheel side is open: that of a P0
+    // or P1 whose engine is not coupled, or one open by its own law (a
+    // launch clutch coasting below its speed). Nothing crosses it: the wheel
+    // side carries nothing, and what the wheels send is braked there (what
+    // they ask, not delivered).
+    const bool source_off = !coupled && first_clutch_ < b;
+    if (source_off || open_before_(flows, b, seq)) {
+      [[maybe_unused]] auto open = [&](auto i) {
+        constexpr std::size_t k = decltype(i)::value;
+        const bool freed = k < b || (source_off && k >= first_clutch_);
+        if (freed) boost::hana::at_c<k>(flows) = boost::hana::at_c<k>(chain_.parts).free(boost::hana::at_c<k>(flows));
+      };
+      (open(std::integral_constant<std::size_t, I>{}), ...);
+      if (ctx.moving) {
+        if (wheel.power_W > 0.0) bk.flows.sources.unserved += wheel.power_W;
+        else bk.flows.sinks.brakes += -wheel.power_W;
+      }
+      if (source_off) return 0.0;
+    }
+    double supply_W = coupled ? offer_at_(ctx, s, wheel, flows, cmds, b, offer_W, seq) : 0.0;
+    auto one = [&](auto i) {
+      constexpr std::size_t k = decltype(i)::value;
+      using P = std::tuple_element_t<k, std::tuple<Shaft...>>;
+      const auto& part = boost::hana::at_c<k>(chain_.parts);
+      auto& f = boost::hana::at_c<k>(flows);
+      if (k < b) return;
+      if (k == b) {
+        if constexpr (ShaftSource<P>) {
+          shaft demand = wheel_side_of_(wheel, flows, k, seq);
+          wheel_side ws(*this, ctx, s, wheel, flows, cmds, k);
+          f = part.balance(ctx, demand, supply_W, coupled, ws, bk);
+        }
+      } else if (coupled) {  // behind it: solved again for what it now carries
+        f = solve_part_<k>(ctx, s, wheel_side_of_(wheel, flows, k, seq), cmds);
+      } else {
+        f = part.free(f);
+      }
+    };
+    (one(std::integral_constant<std::size_t, I>{}), ...);
+    if (!coupled) return 0.0;
+    return boost::hana::at_c<n_chain - 1>(flows).in.power_W;
+  }
+  double supply_(const step_context& ctx, const state_type& s, const commands_type* cmds, shaft wheel,
+                 typename driveline::flows_type& flows, double offer_W, bool coupled, step_book& bk) const noexcept {
+    HEVSIM_ASSERT(cmds != nullptr, "driveline::supply needs the step's commands (sources on the shaft)");
+    const std::size_t b = balance_index_(*cmds);
+    if (b == no_balance) {
+      // No machine balances: what the offer leaves of the chain's demand is
+      // not delivered, or (an offer beyond it) braked at the shaft.
+      const double demand_W = coupled ? wheel_side_of_(wheel, flows, n_chain, std::index_sequence_for<Shaft...>{}).power_W : 0.0;
+      const double rest = demand_W - (coupled ? offer_W : 0.0);
+      if (rest > 0.0) bk.flows.sources.unserved += rest;
+      else bk.flows.sinks.brakes += -rest;
+      return coupled ? offer_W : 0.0;
+    }
+    return settle_balance_(ctx, s, cmds, wheel, flows, b, offer_W, coupled, bk, std::index_sequence_for<Shaft...>{});
   }
   // Nothing carried: each part's `free(flow)`.
   template <std::size_t... I>
@@ -413,9 +684,21 @@ class composed<Wheels, chain<Shaft...>, Drive_, dc_bus<B, BusParts...>, Control,
   void bus_source_(const step_context& ctx, state_type& s, const source_command& cmd, double& bus_W,
                    output_type& out) const noexcept {
     using P = std::tuple_element_t<I, std::tuple<BusParts...>>;
-    if constexpr (!BusLoad<P>)
+    if constexpr (BusSource<P>)
       bus_W += boost::hana::at_c<I>(bus_.parts).bus_W(
           ctx, boost::hana::at_c<I>(s.bus), cmd, io<i_bus_parts + I, P>(out, boost::hana::at_c<I>(out.point.bus)));
+  }
+  template <std::size_t... I>
+  void bus_storages_(const step_context& ctx, state_type& s, double& bus_W, output_type& out,
+                     std::index_sequence<I...>) const noexcept {
+    [[maybe_unused]] auto one = [&](auto i) {
+      constexpr std::size_t k = decltype(i)::value;
+      using P = std::tuple_element_t<k, std::tuple<BusParts...>>;
+      if constexpr (BusStorage<P>)
+        bus_W -= boost::hana::at_c<k>(bus_.parts).take(ctx, boost::hana::at_c<k>(s.bus), bus_W,
+                                                       io<i_bus_parts + k, P>(out, boost::hana::at_c<k>(out.point.bus)));
+    };
+    (one(std::integral_constant<std::size_t, I>{}), ...);
   }
 
   params p_;

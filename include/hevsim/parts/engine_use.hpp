@@ -90,8 +90,9 @@ void record_engine(Signals& g, double speed_rad_s, double torque_Nm, double cran
 /// [t_lo, t_hi] at its speed `w_m` (shaft speed × a fixed ratio). Beyond the
 /// envelope: a charge the machine cannot absorb first throttles the other
 /// source back (where `cut_other`); what the shaft then still cannot carry
-/// is left at the wheels (limit_at_wheels, which updates `in`); a sliver of
-/// round-off is booked at the shaft. Returns the machine's torque.
+/// is left at the wheels (limit_at_wheels, which updates `in`); a rest of
+/// round-off (1e-9 of the shaft's power) is the machine's, a larger one is
+/// booked at the shaft. Returns the machine's torque.
 template <class Driveline>
 double rest_within_envelope(Driveline& dl, shaft& in, double& other_W, bool cut_other, double w_m, double t_lo,
                             double t_hi, step_book& b) noexcept {
@@ -106,7 +107,10 @@ double rest_within_envelope(Driveline& dl, shaft& in, double& other_W, bool cut_
   if (beyond && achievable * in.power_W > 0.0) in = limit_at_wheels(dl, in, achievable, b);
   t_m = std::clamp((in.power_W - other_W) / w_m, t_lo, t_hi);
   const double rest = in.power_W - other_W - t_m * w_m;
-  if (rest > 0.0) b.flows.sources.unserved += rest;
+  // What the limit leaves within round-off of the shaft's power is the
+  // machine's (it is not a missed trace); beyond, not delivered or braked.
+  if (std::abs(rest) <= 1e-9 * std::abs(in.power_W)) t_m += rest / w_m;
+  else if (rest > 0.0) b.flows.sources.unserved += rest;
   else b.flows.sinks.brakes += -rest;
   return t_m;
 }

@@ -77,6 +77,14 @@ constexpr bool has_affine_losses() noexcept {
   if constexpr (requires { P::affine_losses; }) return P::affine_losses;
   else return false;
 }
+
+/// A clutch that opens while the drive's source is not coupled says so:
+/// `static constexpr bool opens_with_source = true` (parts/clutch.hpp).
+template <class P>
+constexpr bool opens_with_source() noexcept {
+  if constexpr (requires { P::opens_with_source; }) return P::opens_with_source;
+  else return false;
+}
 }  // namespace detail
 
 /// Empty state and signals for parts that have none.

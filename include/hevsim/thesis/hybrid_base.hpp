@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// What the hybrid powertrain class templates (series, parallel, power
+/// What the thesis's hybrid powertrain class templates (series, parallel, power
 /// split) share: their parameters, engine and battery, the accessors and
 /// checks that go with them, and `with_initial_soc` for SoC correction.
 #include <string>

@@ -5,7 +5,8 @@
 /// explicit: battery demand = Σ motor electrical power + accessories −
 /// generator output; whatever the battery cannot supply is a shortfall,
 /// whatever it cannot accept is dumped (a real controller would reduce
-/// regeneration and use the friction brakes).
+/// regeneration and use the friction brakes). The thesis powertrains'
+/// bus; the compositions of parts have their own, parts::dc_bus.
 #include <cmath>
 
 #include <hevsim/components/battery.hpp>

@@ -64,7 +64,7 @@ using toy_p4 = shaft_machine<"p4", toy_machine>;
 
 /// Commands the engine only; every machine keeps its default.
 struct engine_only {
-  static constexpr const char* name = "control";
+  [[maybe_unused]] static constexpr const char* name = "control";
   source_command engine{};
   template <class View>
   [[nodiscard]] source_command command(no_state&, const View&) const noexcept {
@@ -74,7 +74,7 @@ struct engine_only {
 
 /// Commands the engine and the rear machine by name, and keeps what it saw of the rear machine.
 struct by_name {
-  static constexpr const char* name = "control";
+  [[maybe_unused]] static constexpr const char* name = "control";
   struct state_type {
     machine_window seen{};
   };

@@ -9,7 +9,7 @@
 //   dp_bench [Google Benchmark flags]
 #include <benchmark/benchmark.h>
 
-#include <hevsim/control/optimal_control.hpp>
+#include <hevsim/parts/optimal_control.hpp>
 
 #include <cstdint>
 #include <memory>

@@ -143,7 +143,14 @@ void for_each_power_split(F&& f) {
 /// The architectures that exist only as compositions of parts.
 template <class F>
 void for_each_composed(F&& f) {
+  const std::string d = report::data_dir();
+  f("p0_mild_hybrid_example/default", vehicles::make_p0_mild_hybrid(d));
+  f("p1_hybrid_example/default", vehicles::make_p1_hybrid(d));
   f("p2_hybrid_example/default", vehicles::make_p2_hybrid());
+  f("p3_hybrid_example/default", vehicles::make_p3_hybrid(d));
+  f("p2_p4_plug_in_example/default", vehicles::make_p2_p4_plug_in(d));
+  f("split_p4_hybrid_example/default", vehicles::make_split_p4_hybrid(d));
+  f("series_ucap_hybrid_example/default", vehicles::make_series_ucap_hybrid(d));
   f("two_motor_hybrid_example/default", vehicles::make_two_motor_hybrid());
   f("toyota_mirai_2016/default", vehicles::make_mirai());
 }

@@ -163,9 +163,14 @@ its hot soak), HWFET and US06, uncorrected and SoC-corrected (two runs
 interpolated to ΔSoC = 0). No published value is compared: these rows show
 that the architectures run, close their balances and stay in their SoC
 windows. A part's own ledger lines and counters (the fuel cell's stack loss,
-auxiliaries, power limit and starts) are listed under each table. The P2 and
+auxiliaries, power limit and starts; a machine's gear; the DC/DC and the
+ultracapacitor) are listed under each table. The P0 48 V, P1, P2, P3,
+P2 + P4 plug-in, power split + P4, series with an ultracapacitor and
 two-motor cars are illustrative mid-size sedans built from the maps in
-`data/` (see `examples/vehicles/composed_hybrids.hpp`); the Mirai is the
+`data/`, a machine's position being where its part is put in the chain
+(see `examples/vehicles/architectures.hpp`, each layout one `using`, and
+`composed_hybrids.hpp`); each is also run under ECMS and the DP in the
+optimal-control section below. The Mirai is the
 FASTSim database's car with FASTSim's fuel-cell efficiency curve. The
 two-motor car's 1.7 kWh NiMH pack and 76 kW engine cannot carry the US06's
 peaks: those seconds are counted (pack-limited, trace missed).
@@ -214,7 +219,13 @@ int main(int argc, char** argv) {
     const std::size_t n_hybrid_end = all.size();
     all.push_back(vehicles::run_saturn_transmissions());
     const std::size_t n_composed = all.size();
+    all.push_back(vehicles::run_p0_mild_hybrid(optimal));
+    all.push_back(vehicles::run_p1_hybrid(optimal));
     all.push_back(vehicles::run_p2_hybrid(optimal));
+    all.push_back(vehicles::run_p3_hybrid(optimal));
+    all.push_back(vehicles::run_p2_p4_plug_in(optimal));
+    all.push_back(vehicles::run_split_p4_hybrid(optimal));
+    all.push_back(vehicles::run_series_ucap_hybrid(optimal));
     all.push_back(vehicles::run_two_motor_hybrid(optimal));
     all.push_back(vehicles::run_mirai_2016(optimal));
 

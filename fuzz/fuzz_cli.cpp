@@ -18,9 +18,9 @@
 #include <nlohmann/json.hpp>
 
 #include <hevsim/core/error.hpp>
-#include <hevsim/io/cli_support.hpp>
-#include <hevsim/io/plausibility.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/cli_support.hpp>
+#include <hevsim/vehicle/plausibility.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 
 #include "../apps/cli/app.hpp"
 

@@ -2,7 +2,7 @@
 // also pass its own validation, then the plausibility checks the front ends
 // run (io::check_cycle).
 #include <hevsim/io/cycle_io.hpp>
-#include <hevsim/io/plausibility.hpp>
+#include <hevsim/vehicle/plausibility.hpp>
 
 #include "fuzz_support.hpp"
 

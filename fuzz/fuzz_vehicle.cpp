@@ -6,8 +6,8 @@
 // the plausibility checks (io::check_vehicle_spec) the front ends run.
 #include <nlohmann/json.hpp>
 
-#include <hevsim/io/plausibility.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/plausibility.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/builder.hpp>
 
 #include "fuzz_support.hpp"

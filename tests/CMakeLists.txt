@@ -61,7 +61,7 @@ doctest_discover_tests(hevsim_tests
   PROPERTIES TIMEOUT 300)
 
 # The allocation test: a counting global operator new, so kept out of hevsim_tests. It runs
-# the example vehicles as bench/vehicles.hpp composes them.
+# the example vehicles as bench/thesis_vehicles.hpp lists them (the thesis layouts and the compositions).
 add_executable(hevsim_allocation_tests main.cpp core/allocation_test.cpp)
 target_link_libraries(hevsim_allocation_tests PRIVATE doctest::doctest)
 target_include_directories(hevsim_allocation_tests PRIVATE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/examples")
@@ -69,6 +69,13 @@ hevsim_add_program(hevsim_allocation_tests)
 doctest_discover_tests(hevsim_allocation_tests
   WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
   PROPERTIES TIMEOUT 300)
+
+# static.layering: the include directories' layers (no directory cycles, the thesis's
+# layouts out of the front ends); see the script's header.
+add_test(NAME static.layering
+  COMMAND "${CMAKE_COMMAND}" -D "SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/static/layering.cmake")
+set_tests_properties(static.layering PROPERTIES TIMEOUT 60)
 
 # install.find_package: install this build tree into a temporary prefix and build and
 # run a small consumer project against it with find_package(hevsim).

@@ -6,7 +6,7 @@
 //   hevsim sweep VEHICLE --set FIELD=VALUES [--set ...] --cycle C [...] [--out FILE] [--threads N]
 //
 // What the commands share (grids, dotted fields, cycle names, figures, the
-// limits verdict, records) is in <hevsim/io/cli_support.hpp>; this file
+// limits verdict, records) is in <hevsim/vehicle/cli_support.hpp>; this file
 // parses the command line, finds data/ and prints. main.cpp calls
 // hevsim_cli::run_program; fuzz/fuzz_cli.cpp calls hevsim_cli::parse (app.hpp).
 #include "app.hpp"
@@ -33,9 +33,9 @@
 
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/sweep.hpp>
-#include <hevsim/io/cli_support.hpp>
-#include <hevsim/io/plausibility.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/cli_support.hpp>
+#include <hevsim/vehicle/plausibility.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/builder.hpp>
 #include <hevsim/vehicle/cycle_run.hpp>
 #include <hevsim/vehicle/label_run.hpp>
@@ -148,7 +148,7 @@ std::string sci(double v) {
   return buf;
 }
 
-/// Implausible inputs (io/plausibility.hpp): printed on stderr as
+/// Implausible inputs (vehicle/plausibility.hpp): printed on stderr as
 /// "warning: WHERE: MESSAGE" when found, and kept as "WHERE: MESSAGE" for
 /// the --json records.
 std::vector<std::string> report_warnings(const std::vector<hevsim::io::input_warning>& ws) {

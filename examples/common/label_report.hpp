@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/label_run.hpp>
 
 #include "common/report.hpp"

@@ -4,8 +4,8 @@
 // dynamic-programming optimum, on the FTP-75, HWFET and US06, each
 // charge-sustaining, compared at ΔSoC = 0; and the optimum's convergence as
 // the grids are refined.
-#include <hevsim/control/ecms.hpp>
-#include <hevsim/control/optimal_control.hpp>
+#include <hevsim/parts/ecms.hpp>
+#include <hevsim/parts/optimal_control.hpp>
 
 #include <algorithm>
 #include <cstddef>

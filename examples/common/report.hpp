@@ -3,7 +3,7 @@
 // published numbers next to hevsim's, tables, JSON records and the
 // --check / --json command line.
 #include <hevsim/hevsim.hpp>
-#include <hevsim/io/cli_support.hpp>
+#include <hevsim/vehicle/cli_support.hpp>
 
 #include <nlohmann/json.hpp>
 

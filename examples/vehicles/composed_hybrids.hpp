@@ -1,9 +1,9 @@
 #pragma once
 // Hybrids the thesis did not have, each one `using` declaration of parts:
 //
-// - the P2, P3, P2 + P4 and power split + P4 of vehicles/architectures.hpp
-//   (the P2: engine → disconnect clutch → motor → 6-speed automatic → final
-//   drive);
+// - the P0 48 V, P1, P2, P3, P2 + P4, power split + P4 and series with an
+//   ultracapacitor of vehicles/architectures.hpp (the P2: engine →
+//   disconnect clutch → motor → 6-speed automatic → final drive);
 // - a two-motor series-parallel hybrid: engine and generator on one shaft,
 //   traction motor on the wheels through a single reduction, and a lock-up
 //   clutch that couples the engine to the wheels at cruise.
@@ -52,6 +52,17 @@ report::vehicle_report run_composed_hybrid(const std::string& id, const std::str
 }
 
 template <class Extras = report::no_extras>
+report::vehicle_report run_p0_mild_hybrid(const Extras& extras = {}) {
+  return run_composed_hybrid("p0_mild_hybrid_example",
+                             "P0 48 V mild hybrid, belt starter-generator, DC/DC to 12 V (composed from parts)",
+                             [] { return make_p0_mild_hybrid(report::data_dir()); }, extras);
+}
+template <class Extras = report::no_extras>
+report::vehicle_report run_p1_hybrid(const Extras& extras = {}) {
+  return run_composed_hybrid("p1_hybrid_example", "P1 parallel hybrid, the machine on the crank (composed from parts)",
+                             [] { return make_p1_hybrid(report::data_dir()); }, extras);
+}
+template <class Extras = report::no_extras>
 report::vehicle_report run_p2_hybrid(const Extras& extras = {}) {
   return run_composed_hybrid("p2_hybrid_example", "P2 parallel hybrid, 6-speed automatic (composed from parts)",
                              [] { return make_p2_hybrid(); }, extras);
@@ -73,6 +84,12 @@ report::vehicle_report run_split_p4_hybrid(const Extras& extras = {}) {
   return run_composed_hybrid("split_p4_hybrid_example",
                              "Power split with a rear machine, the e-Four layout (composed from parts)",
                              [] { return make_split_p4_hybrid(report::data_dir()); }, extras);
+}
+template <class Extras = report::no_extras>
+report::vehicle_report run_series_ucap_hybrid(const Extras& extras = {}) {
+  return run_composed_hybrid("series_ucap_hybrid_example",
+                             "Series hybrid with a battery and an ultracapacitor on one bus (composed from parts)",
+                             [] { return make_series_ucap_hybrid(report::data_dir()); }, extras);
 }
 template <class Extras = report::no_extras>
 report::vehicle_report run_two_motor_hybrid(const Extras& extras = {}) {

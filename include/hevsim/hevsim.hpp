@@ -34,8 +34,8 @@
 
 #include <hevsim/control/cvt_ratio.hpp>
 #include <hevsim/control/dynamic_programming.hpp>
-#include <hevsim/control/ecms.hpp>
-#include <hevsim/control/optimal_control.hpp>
+#include <hevsim/parts/ecms.hpp>
+#include <hevsim/parts/optimal_control.hpp>
 #include <hevsim/control/load_following.hpp>
 #include <hevsim/control/shift.hpp>
 #include <hevsim/control/thermostat.hpp>
@@ -67,7 +67,7 @@
 #include <hevsim/io/csv.hpp>
 #include <hevsim/io/cycle_io.hpp>
 #include <hevsim/io/json_data.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/spec.hpp>
 #include <hevsim/vehicle/builder.hpp>
 #include <hevsim/vehicle/label.hpp>

@@ -30,9 +30,9 @@
 #include <hevsim/core/recorder.hpp>
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/sweep.hpp>
-#include <hevsim/io/cli_support.hpp>
-#include <hevsim/io/plausibility.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/cli_support.hpp>
+#include <hevsim/vehicle/plausibility.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/builder.hpp>
 #include <hevsim/vehicle/cycle_run.hpp>
 #include <hevsim/vehicle/spec.hpp>
@@ -61,7 +61,7 @@ struct py_vehicle {
   std::string json_text;
   std::string data_dir;  ///< the data/ its maps came from
   std::shared_ptr<const hevsim::vehicle::built_vehicle> built;
-  std::vector<std::string> warnings;  ///< implausible values in the spec (io/plausibility.hpp)
+  std::vector<std::string> warnings;  ///< implausible values in the spec (vehicle/plausibility.hpp)
 };
 
 /// A cycle's implausible values; throws data_error for impossible ones (as

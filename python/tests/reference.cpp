@@ -27,8 +27,8 @@
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/simulate.hpp>
 #include <hevsim/io/cycle_io.hpp>
-#include <hevsim/io/run_records.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/run_records.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/builder.hpp>
 
 namespace {

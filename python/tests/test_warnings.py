@@ -1,4 +1,4 @@
-"""Implausible inputs (io/plausibility.hpp) arrive as hevsim.InputWarning when a
+"""Implausible inputs (vehicle/plausibility.hpp) arrive as hevsim.InputWarning when a
 vehicle or cycle is loaded, and in every Result's .warnings; impossible ones
 as DataError. The bounds are the library's; the values here are chosen by
 hand to sit beyond them."""

@@ -1,4 +1,4 @@
-// Optimal energy management of composed hybrids (control/optimal_control.hpp):
+// Optimal energy management of composed hybrids (parts/optimal_control.hpp):
 // the candidate commands by hand, the planned manager, and dynamic
 // programming over two of the library's hybrids on the UDDS, whose replayed
 // run must close its energy balance, end where it started and burn no more
@@ -6,8 +6,8 @@
 // over a set of controls that includes what the rule does, up to the grid).
 #include <doctest/doctest.h>
 
-#include <hevsim/control/ecms.hpp>
-#include <hevsim/control/optimal_control.hpp>
+#include <hevsim/parts/ecms.hpp>
+#include <hevsim/parts/optimal_control.hpp>
 #include <hevsim/core/soc_correction.hpp>
 
 #include <cmath>

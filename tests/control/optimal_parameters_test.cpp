@@ -1,6 +1,6 @@
 // Each parameter of the optimal managers moves the result the way its
 // definition says, at operating points worked by hand:
-// - ECMS (control/ecms.hpp) on a hand-made one-bus toy whose step the
+// - ECMS (parts/ecms.hpp) on a hand-made one-bus toy whose step the
 //   manager tries its candidates on: the candidate picked as the
 //   equivalence factor s rises, the SoC feedback s = s0 + gain·(target − SoC)
 //   on both sides of the target and at gain 0, the SoC window and the
@@ -15,8 +15,8 @@
 #include <doctest/doctest.h>
 
 #include <hevsim/control/dynamic_programming.hpp>
-#include <hevsim/control/ecms.hpp>
-#include <hevsim/control/optimal_control.hpp>
+#include <hevsim/parts/ecms.hpp>
+#include <hevsim/parts/optimal_control.hpp>
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/parts/control.hpp>

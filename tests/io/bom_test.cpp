@@ -8,7 +8,7 @@
 #include <hevsim/io/cycle_io.hpp>
 #include <hevsim/io/json_data.hpp>
 #include <hevsim/io/text_csv.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 
 #include <fstream>
 #include <sstream>

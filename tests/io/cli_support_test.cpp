@@ -1,10 +1,10 @@
-// Unit tests for io/cli_support.hpp: --set grids, the dotted-path setter,
+// Unit tests for vehicle/cli_support.hpp: --set grids, the dotted-path setter,
 // cycle and vehicle names, the limits verdict and the CSV fields.
 #include <doctest/doctest.h>
 
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/results.hpp>
-#include <hevsim/io/cli_support.hpp>
+#include <hevsim/vehicle/cli_support.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -1,13 +1,13 @@
-// Unit tests for io/plausibility.hpp: implausible values warn, impossible
+// Unit tests for vehicle/plausibility.hpp: implausible values warn, impossible
 // ones throw, and nothing in data/ does either.
 #include <doctest/doctest.h>
 
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/error.hpp>
 #include <hevsim/io/cycle_io.hpp>
-#include <hevsim/io/plausibility.hpp>
+#include <hevsim/vehicle/plausibility.hpp>
 #include <hevsim/io/text_csv.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/test_car.hpp>
 
 #include <filesystem>

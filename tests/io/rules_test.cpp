@@ -10,8 +10,8 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/units.hpp>
 #include <hevsim/io/json_data.hpp>
-#include <hevsim/io/plausibility.hpp>
-#include <hevsim/io/run_verdict.hpp>
+#include <hevsim/vehicle/plausibility.hpp>
+#include <hevsim/vehicle/run_verdict.hpp>
 #include <hevsim/vehicle/spec.hpp>
 
 #include <sstream>

@@ -13,7 +13,7 @@
 
 #include <hevsim/core/error.hpp>
 #include <hevsim/io/json_data.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/builder.hpp>
 
 #include <algorithm>

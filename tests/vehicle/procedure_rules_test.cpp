@@ -26,7 +26,7 @@
 #include <hevsim/core/units.hpp>
 #include <hevsim/io/cycle_io.hpp>
 #include <hevsim/io/data_paths.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/cycle_run.hpp>
 #include <hevsim/vehicle/label.hpp>
 #include <hevsim/vehicle/label_run.hpp>

@@ -2,7 +2,7 @@
 // derived by hand or from the unit's definition: the test car list's
 // columns (vehicle/test_car.hpp: read_test_cars with and without a
 // drive_code column, spec_of, hybrid_spec_of, the generic gear sets) and a
-// vehicle file's fields (io/vehicle_json.hpp: every field's key lands in
+// vehicle file's fields (vehicle/vehicle_json.hpp: every field's key lands in
 // the spec in the unit its name says, an absent optional field stays
 // absent, a value out of its domain fails naming the field), and the unit
 // constants of core/units.hpp these rest on, against their exact
@@ -15,7 +15,7 @@
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/units.hpp>
 #include <hevsim/io/text_csv.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/spec.hpp>
 #include <hevsim/vehicle/test_car.hpp>
 

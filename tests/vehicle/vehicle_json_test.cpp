@@ -1,10 +1,10 @@
-// Unit tests for io/vehicle_json.hpp: a good file read field by field, and
+// Unit tests for vehicle/vehicle_json.hpp: a good file read field by field, and
 // the bad-input corpus tests/data/bad/vehicle/<case>.json, each of which
 // must fail with a data_error containing every line of <case>.expected.
 #include <doctest/doctest.h>
 
 #include <hevsim/core/error.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 
 #include <algorithm>
 #include <filesystem>

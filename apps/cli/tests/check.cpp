@@ -22,7 +22,7 @@
 #include <hevsim/core/units.hpp>
 #include <hevsim/io/cycle_io.hpp>
 #include <hevsim/io/text_csv.hpp>
-#include <hevsim/io/vehicle_json.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>
 #include <hevsim/vehicle/builder.hpp>
 
 namespace {

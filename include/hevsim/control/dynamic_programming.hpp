@@ -6,7 +6,7 @@
 /// the cost-to-go between grid points, then a forward pass from the actual
 /// start that picks, at each step, the control of least stage cost plus
 /// interpolated cost-to-go. The stage model says what a control does; this
-/// header knows nothing of vehicles (control/optimal_control.hpp applies it
+/// header knows nothing of vehicles (parts/optimal_control.hpp applies it
 /// to a composed powertrain).
 ///
 /// Near the edge of the set of states from which the terminal window can

@@ -129,7 +129,7 @@ struct run_result {
   energy_ledger ledger{};
   run_counters counters{};
   part_totals parts{};  ///< accounts and counters that parts declare for themselves (see part_ledger.hpp)
-  /// Implausible inputs ("WHERE: MESSAGE", io/plausibility.hpp) that whoever
+  /// Implausible inputs ("WHERE: MESSAGE", vehicle/plausibility.hpp) that whoever
   /// loaded the vehicle and cycle attached; the simulation leaves it empty.
   std::vector<std::string> warnings{};
 

@@ -3,8 +3,7 @@
 /// Files and names of the front ends (the `hevsim` command line, the Python
 /// module): `resolve_cycle` and `resolve_vehicle_path` (a file, or a name under
 /// data/), `cycle_names` and `trace_file_name` (a safe file name for a run's
-/// trace); through <hevsim/io/vehicle_json.hpp>, `read_vehicle_json` (a vehicle
-/// file as JSON, with the loader's messages).
+/// trace). Reading a vehicle file is <hevsim/vehicle/vehicle_json.hpp>'s.
 ///
 /// Every error is a `data_error` naming the file.
 #include <algorithm>
@@ -16,7 +15,6 @@
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/error.hpp>
 #include <hevsim/io/cycle_io.hpp>
-#include <hevsim/io/vehicle_json.hpp>
 
 namespace hevsim::io {
 

@@ -89,7 +89,8 @@ void record_engine(Signals& g, double speed_rad_s, double torque_Nm, double cran
 /// beside `other_W` (an engine on the same shaft), within its envelope
 /// [t_lo, t_hi] at its speed `w_m` (shaft speed × a fixed ratio). Beyond the
 /// envelope: a charge the machine cannot absorb first throttles the other
-/// source back (where `cut_other`); what the shaft then still cannot carry
+/// source back, and an overrun it cannot make up eases it (where
+/// `cut_other`); what the shaft then still cannot carry
 /// is left at the wheels (limit_at_wheels, which updates `in`); a rest of
 /// round-off (1e-9 of the shaft's power) is the machine's, a larger one is
 /// booked at the shaft. Returns the machine's torque.
@@ -101,7 +102,14 @@ double rest_within_envelope(Driveline& dl, shaft& in, double& other_W, bool cut_
   const double t_lim = t_m > t_hi ? t_hi : t_lo;
   b.events.motor_torque_limited = true;
   b.events.motor_torque_excess_Nm = std::abs(t_m - t_lim);
-  if (t_m < t_lo && cut_other && other_W > 0.0) other_W = std::max(0.0, in.power_W - t_lo * w_m);
+  if (cut_other) {
+    if (t_m < t_lo && other_W > 0.0) other_W = std::max(0.0, in.power_W - t_lo * w_m);
+    // An engine's overrun (fuel cut, motored) that brakes the shaft harder
+    // than its demand while the machine cannot make up the difference is
+    // eased: the engine takes fuel to turn against less than its friction.
+    // (Left as it was, the shaft would absorb more than the wheels give.)
+    else if (t_m > t_hi && other_W < 0.0) other_W = std::min(0.0, in.power_W - t_hi * w_m);
+  }
   const double achievable = other_W + t_lim * w_m;
   const bool beyond = t_m > t_hi ? achievable < in.power_W : achievable > in.power_W;
   if (beyond && achievable * in.power_W > 0.0) in = limit_at_wheels(dl, in, achievable, b);

@@ -157,6 +157,8 @@ struct part_io {
 /// @pre `achievable_W` has the sign of `demand.power_W` and a smaller magnitude.
 template <class Driveline>
 shaft limit_at_wheels(Driveline& dl, const shaft& demand, double achievable_W, step_book& b) noexcept {
+  HEVSIM_ASSERT(achievable_W / demand.power_W >= 0.0 && achievable_W / demand.power_W <= 1.0 + 1e-12,
+                "limit_at_wheels: the achievable power must have the demand's sign and a smaller magnitude");
   const double p_w = dl.wheel_W();
   double wheel_limit = p_w * (achievable_W / demand.power_W);
   shaft in = dl.resolve(wheel_limit);

@@ -4,7 +4,7 @@
 /// (vehicle/builder.hpp) turns a `vehicle_spec` into one of the library's
 /// powertrains; every optional field it has to fill in becomes an
 /// assumption written into the result. The JSON form is read by
-/// io/vehicle_json.hpp (keys carry their units: `test_mass_kg`, ...).
+/// vehicle/vehicle_json.hpp (keys carry their units: `test_mass_kg`, ...).
 #include <optional>
 #include <string>
 #include <vector>

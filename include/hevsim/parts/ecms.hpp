@@ -2,7 +2,7 @@
 /// @file
 /// The equivalent consumption minimisation strategy (ECMS, Paganelli et
 /// al. 2002) as an energy manager of a composed hybrid (issue 16): at each
-/// step it tries every candidate command (control/optimal_control.hpp's
+/// step it tries every candidate command (parts/optimal_control.hpp's
 /// candidate sets) on the powertrain's own step and keeps the one of least
 ///
 ///   fuel power + s · chemical power drawn from the battery,
@@ -20,7 +20,7 @@
 #include <limits>
 #include <utility>
 
-#include <hevsim/control/optimal_control.hpp>
+#include <hevsim/parts/optimal_control.hpp>
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/prepared_cycle.hpp>
 #include <hevsim/core/simulate.hpp>

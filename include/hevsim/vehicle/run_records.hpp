@@ -20,7 +20,7 @@
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/soc_correction.hpp>
 #include <hevsim/io/grid.hpp>
-#include <hevsim/io/run_verdict.hpp>
+#include <hevsim/vehicle/run_verdict.hpp>
 #include <hevsim/vehicle/label.hpp>
 
 #if defined(__unix__) || defined(__APPLE__)

@@ -6,12 +6,13 @@
 ///
 /// - <hevsim/io/grid.hpp>: `--set` grids over a vehicle file and the dotted-path setter;
 /// - <hevsim/io/data_paths.hpp>: cycles and vehicles by file or name under data/,
-///   `trace_file_name`, and (from <hevsim/io/vehicle_json.hpp>) `read_vehicle_json`;
-/// - <hevsim/io/run_verdict.hpp>: `cycle_figures_of`, `limit_failures` (the
+///   `trace_file_name`, and (from <hevsim/vehicle/vehicle_json.hpp>) `read_vehicle_json`;
+/// - <hevsim/vehicle/run_verdict.hpp>: `cycle_figures_of`, `limit_failures` (the
 ///   definition exit code 1 uses), `limits_hit`;
-/// - <hevsim/io/run_records.hpp>: `run_record` (the examples' `--json`
+/// - <hevsim/vehicle/run_records.hpp>: `run_record` (the examples' `--json`
 ///   record), `figures_record`, the sweep CSV (`csv_*`), `terminal_progress`.
 #include <hevsim/io/data_paths.hpp>
 #include <hevsim/io/grid.hpp>
-#include <hevsim/io/run_records.hpp>
-#include <hevsim/io/run_verdict.hpp>
+#include <hevsim/vehicle/run_records.hpp>
+#include <hevsim/vehicle/run_verdict.hpp>
+#include <hevsim/vehicle/vehicle_json.hpp>

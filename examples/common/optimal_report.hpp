@@ -53,6 +53,7 @@ struct optimal_comparison {
   std::size_t dp_passes = 0;
   double dp_residual = 0.0, ecms_residual = 0.0;
   double missed_rule_kJ = 0.0, missed_ecms_kJ = 0.0, missed_dp_kJ = 0.0;  ///< trace not delivered
+  double candidate_step_W = 0.0;  ///< the step between the candidates' powers
   bool cold_start = false;
   /// Where the order fails on a cold start: the same cycle run warm.
   std::optional<bool> warm_order;
@@ -135,6 +136,7 @@ void run_optimal_variants(vehicle_report& out, const PT& pt, const std::string& 
       row.vehicle = out.id;
       row.variant = variant;
       row.cycle = c.name;
+      row.candidate_step_W = cand.max_W / static_cast<double>(cand.levels);
       const auto lin = hevsim::linear_soc_correction(
           [&](double soc) { return hevsim::simulate(pt.with_initial_soc(soc), pc); }, soc_a, soc_b);
       row.slope_J_per_m = lin.slope_J_per_m;
@@ -349,10 +351,28 @@ inline void print_optimal_section(std::ostream& os, const std::vector<convergenc
     os << "Rows where DP ≤ ECMS ≤ rule does not hold, and why:\n\n";
     for (const auto* r : exceptions) {
       os << "- " << r->vehicle << " " << r->variant << " " << r->cycle << ": ";
-      if (!r->ecms_converged) os << "ECMS found no charge-sustaining s0 in its bracket. ";
-      if (r->missed_dp_kJ < r->missed_ecms_kJ - 1e-3)
+      bool explained = false;
+      if (!r->ecms_converged) os << "ECMS found no charge-sustaining s0 in its bracket. ", explained = true;
+      if (r->missed_dp_kJ < r->missed_ecms_kJ - 0.05)
         os << "both miss the trace; DP delivers " << fmt(r->missed_ecms_kJ - r->missed_dp_kJ, 1)
-           << " kJ more of it (its cost counts 10³ J per J not delivered, so it buys trace with fuel). ";
+           << " kJ more of it (its cost counts 10³ J per J not delivered, so it buys trace with fuel). ",
+            explained = true;
+      if (r->rule_J_per_m < r->dp_J_per_m)
+        os << "the rule is " << fmt(100.0 * (1.0 - r->rule_J_per_m / r->dp_J_per_m), 2)
+           << " % below the optimum over the candidates: its command, a power set continuously, is not among "
+              "them, whose powers step by "
+           << fmt(r->candidate_step_W / 1e3, 2) << " kW (the machine makes up the difference through its losses "
+           << "and the pack's). ",
+            explained = true;
+      if (r->warm_order) explained = true;
+      if (!explained && r->dp_equivalent_J > r->ecms_equivalent_J)
+        os << "DP is above ECMS by " << fmt(100.0 * (r->dp_equivalent_J / r->ecms_equivalent_J - 1.0), 3)
+           << " % of the equivalent fuel, within the DP's discretisation (its SoC grid, and the cost-to-go "
+              "interpolated between the grid's points). ";
+      if (!explained && r->ecms_J_per_m > r->rule_J_per_m && r->dp_J_per_m <= r->rule_J_per_m)
+        os << "ECMS is " << fmt(100.0 * (r->ecms_J_per_m / r->rule_J_per_m - 1.0), 2)
+           << " % above the rule: a step-by-step minimum at one exchange rate for the whole cycle is not the "
+              "optimum, which is below both. ";
       if (r->warm_order)
         os << "a cold start: the engine's warmth is a second state that the DP takes from its reference run, "
               "while ECMS's shadow follows it; run warm, the same cycle gives DP "

@@ -33,7 +33,7 @@ struct hand_written_totals {
   double fuel_J = 0.0, unserved_J = 0.0;
   double aero_J = 0.0, rolling_J = 0.0, brakes_J = 0.0, engine_loss_J = 0.0, clutch_J = 0.0, gearbox_J = 0.0,
          final_drive_J = 0.0, accessories_J = 0.0, kinetic_J = 0.0, potential_J = 0.0;
-  double distance_m = 0.0, engine_output_J = 0.0;
+  double distance_m = 0.0, fuel_converter_J = 0.0;
   std::size_t shifts = 0, shift_reversals = 0, torque_limited = 0, map_extrapolated = 0, map_clamped = 0,
               engine_on = 0;
 };
@@ -179,7 +179,7 @@ class hand_written_passat {
       r.accessories_J += acc * dt;
       r.kinetic_J += inertia * dt;
       r.potential_J += potential * dt;
-      r.engine_output_J += std::max(0.0, crank) * dt;
+      r.fuel_converter_J += std::max(0.0, crank) * dt;
       r.distance_m += speed * dt;
     }
     return r;

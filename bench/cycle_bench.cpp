@@ -72,7 +72,7 @@ void check_hand_written(const run_result& r, const bench::hand_written_totals& h
   expect_same("aero_J", l.sinks.aero, h.aero_J);
   expect_same("rolling_J", l.sinks.rolling, h.rolling_J);
   expect_same("brakes_J", l.sinks.brakes, h.brakes_J);
-  expect_same("engine_loss_J", l.sinks.engine_loss, h.engine_loss_J);
+  expect_same("engine_loss_J", l.sinks.fuel_converter_loss, h.engine_loss_J);
   expect_same("clutch_J", l.sinks.clutch, h.clutch_J);
   expect_same("gearbox_J", l.sinks.gearbox, h.gearbox_J);
   expect_same("final_drive_J", l.sinks.final_drive, h.final_drive_J);
@@ -80,23 +80,28 @@ void check_hand_written(const run_result& r, const bench::hand_written_totals& h
   expect_same("kinetic_J", l.stored.kinetic, h.kinetic_J);
   expect_same("potential_J", l.stored.potential, h.potential_J);
   expect_same("distance_m", r.distance_m, h.distance_m);
-  expect_same("engine_output_J", r.engine_output_J, h.engine_output_J);
-  const auto& n = r.counters;
-  expect_same("shifts", static_cast<double>(n.shifts.steps), static_cast<double>(h.shifts));
-  expect_same("shift reversals", static_cast<double>(n.shift_reversals.steps), static_cast<double>(h.shift_reversals));
-  expect_same("torque limit", static_cast<double>(n.engine_torque_limit.steps), static_cast<double>(h.torque_limited));
-  expect_same("map extrapolated", static_cast<double>(n.engine_map_extrapolated.steps),
-              static_cast<double>(h.map_extrapolated));
-  expect_same("map clamped", static_cast<double>(n.engine_map_clamped.steps), static_cast<double>(h.map_clamped));
-  expect_same("engine on", static_cast<double>(n.engine_on.steps), static_cast<double>(h.engine_on));
+  expect_same("fuel_converter_J", r.fuel_converter_J, h.fuel_converter_J);
+  auto steps = [&](const char* name) {
+    const named_counter* c = r.parts.counter(name);
+    if (!c) fail(std::string("no part counter '") + name + "'");
+    return static_cast<double>(c->counter.steps);
+  };
+  expect_same("shifts", steps("gearbox.shifts"), static_cast<double>(h.shifts));
+  expect_same("shift reversals", steps("gearbox.shift_reversals"), static_cast<double>(h.shift_reversals));
+  expect_same("torque limit", steps("engine.torque_limit"), static_cast<double>(h.torque_limited));
+  expect_same("map extrapolated", steps("engine.map_extrapolated"), static_cast<double>(h.map_extrapolated));
+  expect_same("map clamped", steps("engine.map_edge"), static_cast<double>(h.map_clamped));
+  expect_same("engine on", steps("engine.on"), static_cast<double>(h.engine_on));
 }
 
 void check_virtual(const run_result& r, const run_result& v) {
   expect_same("fuel_J", r.fuel_J, v.fuel_J);
   expect_same("distance_m", r.distance_m, v.distance_m);
-  expect_same("engine_output_J", r.engine_output_J, v.engine_output_J);
+  expect_same("fuel_converter_J", r.fuel_converter_J, v.fuel_converter_J);
   expect_same("total sinks", r.ledger.total_sinks(), v.ledger.total_sinks());
-  expect_same("shifts", static_cast<double>(r.counters.shifts.steps), static_cast<double>(v.counters.shifts.steps));
+  const named_counter *rs = r.parts.counter("gearbox.shifts"), *vs = v.parts.counter("gearbox.shifts");
+  if (!rs || !vs) fail("no part counter 'gearbox.shifts'");
+  expect_same("shifts", static_cast<double>(rs->counter.steps), static_cast<double>(vs->counter.steps));
 }
 
 void register_baselines(const std::vector<std::shared_ptr<drive_cycle>>& cycles) {

@@ -88,8 +88,8 @@ struct vehicle_report {
     const auto* r = find(cycle, variant);
     if (!r) return std::nullopt;
     if (quantity != "Wh/mi") return r->mpge();
-    return wh_includes_battery_loss ? (r->motor_electrical_J + r->ledger.sinks.battery_loss) / 3600.0 / r->distance_mi()
-                                    : r->motor_Wh_per_mi();
+    return wh_includes_battery_loss ? (r->machine_electrical_J + r->ledger.sinks.battery_loss) / 3600.0 / r->distance_mi()
+                                    : r->machine_Wh_per_mi();
   }
 };
 
@@ -159,47 +159,54 @@ inline void print_table(std::ostream& os, const vehicle_report& v, const table_c
   os << "\n";
 }
 
-/// Counters and balance of every run, for the reader who wants to see the limits.
+/// A part's counter by name ("engine.torque_limit"), zero where the run has none.
+inline hevsim::limit_counter part_counter(const hevsim::run_result& r, const std::string& name) {
+  const hevsim::named_counter* c = r.parts.counter(name);
+  return c ? c->counter : hevsim::limit_counter{};
+}
+
+/// The parts' counters a run raised, "name n; ..." ("–" if none): the
+/// limits and map edges in seconds (`limits`), or the activities in steps.
+inline std::string part_counters_text(const hevsim::run_result& r, bool limits) {
+  std::string out;
+  for (const auto& c : r.parts.counters) {
+    if (c.is_limit() != limits || c.counter.steps == 0) continue;
+    out += (out.empty() ? "" : "; ") + c.name + " " +
+           (limits ? fmt(c.counter.seconds, 0) : std::to_string(c.counter.steps));
+  }
+  return out.empty() ? "–" : out;
+}
+
+/// Counters and balance of every run, for the reader who wants to see the
+/// limits: the vehicle's own, then what each part counted of its own
+/// (limits and map edges in seconds, activities such as shifts and modes in
+/// steps, named `<part>.<event>`), then the parts' own ledger lines.
 inline void print_limits(std::ostream& os, const vehicle_report& v) {
   const bool electric = std::any_of(v.runs.begin(), v.runs.end(), [](const auto& r) { return r.initial_soc > 0.0; });
-  const bool cvt = std::any_of(v.runs.begin(), v.runs.end(), [](const auto& r) {
-    const auto& c = r.counters;
-    return c.cvt_map_outside.steps + c.cvt_ratio_limit.steps + c.cvt_not_converged.steps > 0;
-  });
-  os << "| cycle | variant | distance mi | fuel MJ | L/100 km | mean engine η | shifts | reversals ≤3 s | "
-        "trace missed s | WOT-limited s | map edge s | thesis fallback s |";
-  if (electric) os << " SoC start → end | motor Wh/mi | pack-limited s | motor-limited s | η clipped s | not delivered kWh |";
-  if (cvt) os << " CVT map edge s | CVT ratio-limited s | CVT not converged s |";
-  os << " balance residual |\n|";
-  for (int k = 0; k < 13 + (electric ? 6 : 0) + (cvt ? 3 : 0); ++k) os << "---|";
+  os << "| cycle | variant | distance mi | fuel MJ | L/100 km | mean engine η | trace missed s | thesis fallback s |";
+  if (electric) os << " SoC start → end | motor Wh/mi | pack-limited s | not delivered kWh |";
+  os << " parts' limits and map edges, s | parts' activities, steps | balance residual |\n|";
+  for (int k = 0; k < 11 + (electric ? 4 : 0); ++k) os << "---|";
   os << "\n";
   for (const auto& r : v.runs) {
     const auto& c = r.counters;
     char res[32];
     std::snprintf(res, sizeof res, "%.1e", r.balance_residual());
     os << "| " << r.cycle << " | " << r.variant << " | " << fmt(r.distance_mi(), 3) << " | " << fmt(r.fuel_J / 1e6, 2)
-       << " | " << fmt(r.l_per_100km(), 2) << " | " << fmt(r.mean_engine_efficiency(), 3) << " | " << c.shifts.steps
-       << " | " << c.shift_reversals.steps << " | " << fmt(c.trace_missed.seconds, 0) << " | "
-       << fmt(c.engine_torque_limit.seconds, 0) << " | " << fmt(c.engine_map_clamped.seconds, 0) << " | "
-       << fmt(c.thesis_fallback.seconds, 0) << " |";
+       << " | " << fmt(r.l_per_100km(), 2) << " | " << fmt(r.mean_fuel_converter_efficiency(), 3) << " | "
+       << fmt(c.trace_missed.seconds, 0) << " | " << fmt(c.thesis_fallback.seconds, 0) << " |";
     if (electric)
-      os << " " << fmt(r.initial_soc, 3) << " → " << fmt(r.final_soc, 3) << " | " << fmt(r.motor_Wh_per_mi(), 0)
-         << " | " << fmt(c.battery_power_limit.seconds, 0) << " | " << fmt(c.motor_torque_limit.seconds, 0) << " | "
-         << fmt(c.motor_efficiency_clipped.seconds, 0) << " | " << fmt(c.trace_missed.energy_J / 3.6e6, 3) << " |";
-    if (cvt)
-      os << " " << fmt(c.cvt_map_outside.seconds, 0) << " | " << fmt(c.cvt_ratio_limit.seconds, 0) << " | "
-         << fmt(c.cvt_not_converged.seconds, 0) << " |";
-    os << " " << res << " |\n";
+      os << " " << fmt(r.initial_soc, 3) << " → " << fmt(r.final_soc, 3) << " | " << fmt(r.machine_Wh_per_mi(), 0)
+         << " | " << fmt(c.battery_power_limit.seconds, 0) << " | " << fmt(c.trace_missed.energy_J / 3.6e6, 3) << " |";
+    os << " " << part_counters_text(r, true) << " | " << part_counters_text(r, false) << " | " << res << " |\n";
   }
   os << "\n";
-  // Lines and counters the parts declare for themselves.
+  // Lines the parts declare for themselves.
   if (std::any_of(v.runs.begin(), v.runs.end(), [](const auto& r) { return !r.parts.accounts.empty(); })) {
-    os << "Parts' own lines (MJ) and counters (steps):\n\n| cycle | variant | lines | counters |\n|---|---|---|---|\n";
+    os << "Parts' own lines (MJ):\n\n| cycle | variant | lines |\n|---|---|---|\n";
     for (const auto& r : v.runs) {
       os << "| " << r.cycle << " | " << r.variant << " |";
       for (const auto& a : r.parts.accounts) os << " " << a.name << " " << fmt(a.J / 1e6, 3) << ";";
-      os << " |";
-      for (const auto& c : r.parts.counters) os << " " << c.name << " " << c.counter.steps << ";";
       os << " |\n";
     }
     os << "\n";

@@ -129,15 +129,16 @@ inline void print_prius_ranges(std::ostream& os, const report::vehicle_report& v
     const auto e = sig("engine_rad_s"), et = sig("engine_Nm"), g = sig("mg1_rad_s"), gt = sig("mg1_Nm"),
                m = sig("mg2_rad_s"), mt = sig("mg2_Nm");
     const auto& c = r.counters;
+    auto split = [&](const char* event) { return report::part_counter(r, std::string("split.") + event); };
     os << "| " << r.cycle << " | " << r.variant << " | " << report::fmt(e.max * rpm, 0) << " | "
        << report::fmt(et.max, 1) << " | " << report::fmt(g.min * rpm, 0) << " … " << report::fmt(g.max * rpm, 0)
        << " | " << report::fmt(gt.min, 1) << " … " << report::fmt(gt.max, 1) << " | " << report::fmt(m.max * rpm, 0)
        << " | " << report::fmt(mt.min, 1) << " … " << report::fmt(mt.max, 1) << " | "
-       << report::fmt(c.engine_speed_violation.seconds, 0) << " / " << report::fmt(c.mg1_speed_violation.seconds, 0)
-       << " / " << report::fmt(c.mg2_speed_violation.seconds, 0) << " | "
-       << report::fmt(c.energy_created.energy_J / 3.6e6, 3) << " | " << report::fmt(c.mode_zev.seconds, 0) << " / "
-       << report::fmt(c.mode_battery_assist.seconds, 0) << " / " << report::fmt(c.mode_load_levelling.seconds, 0)
-       << " |\n";
+       << report::fmt(split("engine_speed").seconds, 0) << " / " << report::fmt(split("mg1_speed").seconds, 0)
+       << " / " << report::fmt(split("mg2_speed").seconds, 0) << " | "
+       << report::fmt(c.energy_created.energy_J / 3.6e6, 3) << " | " << report::fmt(split("mode_zev").seconds, 0)
+       << " / " << report::fmt(split("mode_battery_assist").seconds, 0) << " / "
+       << report::fmt(split("mode_load_levelling").seconds, 0) << " |\n";
   }
   os << "\n";
 }

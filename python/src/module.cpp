@@ -151,8 +151,8 @@ void each_fixed_field(Run& r, F&& f) {
   f(r.distance_m);
   f(r.fuel_J);
   f(r.fuel_L);
-  f(r.engine_output_J);
-  f(r.motor_electrical_J);
+  f(r.fuel_converter_J);
+  f(r.machine_electrical_J);
   f(r.initial_soc);
   f(r.final_soc);
   auto each = [&](auto& s) { hevsim::detail::for_each_member(s, [&](const char*, auto& x) { f(x); }); };
@@ -182,7 +182,8 @@ py::tuple result_state(const py_result& r) {
   py::list fixed, accounts, counters, ranges;
   each_fixed_field(r.run, [&](const auto& x) { fixed.append(x); });
   for (const auto& a : r.run.parts.accounts) accounts.append(py::make_tuple(a.name, static_cast<int>(a.kind), a.J));
-  for (const auto& c : r.run.parts.counters) counters.append(py::make_tuple(c.name, c.limit, counter_state(c.counter)));
+  for (const auto& c : r.run.parts.counters)
+    counters.append(py::make_tuple(c.name, static_cast<int>(c.kind), counter_state(c.counter)));
   for (const auto& g : r.ranges) ranges.append(py::make_tuple(g.name, g.min, g.max));
   py::object trace = py::none();
   if (r.trace) {
@@ -190,14 +191,15 @@ py::tuple result_state(const py_result& r) {
     trace = py::make_tuple(t.columns, t.rows,
                            py::bytes(reinterpret_cast<const char*>(t.values.data()), t.values.size() * sizeof(double)));
   }
-  return py::make_tuple(2, fixed, accounts, counters, static_cast<int>(r.arch), r.charger_efficiency, ranges, trace,
+  return py::make_tuple(3, fixed, accounts, counters, static_cast<int>(r.arch), r.charger_efficiency, ranges, trace,
                         r.run.warnings);
 }
 
-/// From result_state: version 2, or version 1 (8 items, before warnings: none).
+/// From result_state, version 3 (the parts' counters carry their kind; the
+/// components' counters are the parts', so versions 1 and 2 cannot be read).
 py_result result_of_state(const py::tuple& s) {
   const int version = s.size() > 0 ? s[0].cast<int>() : 0;
-  if (!((version == 2 && s.size() == 9) || (version == 1 && s.size() == 8)))
+  if (!(version == 3 && s.size() == 9))
     throw std::runtime_error("hevsim.Result: unknown pickle state (from another version of hevsim?)");
   py_result r;
   const auto fixed = s[1].cast<py::list>();
@@ -210,8 +212,8 @@ py_result result_of_state(const py::tuple& s) {
                                     static_cast<hevsim::account_kind>(a[py::int_(1)].cast<int>()),
                                     a[py::int_(2)].cast<double>()});
   for (const auto c : s[3].cast<py::list>())
-    r.run.parts.counters.push_back(
-        {c[py::int_(0)].cast<std::string>(), c[py::int_(1)].cast<bool>(), counter_of(c[py::int_(2)])});
+    r.run.parts.counters.push_back({c[py::int_(0)].cast<std::string>(),
+                                    static_cast<hevsim::event_kind>(c[py::int_(1)].cast<int>()), counter_of(c[py::int_(2)])});
   r.arch = static_cast<hevsim::vehicle::architecture>(s[4].cast<int>());
   r.charger_efficiency = s[5].cast<double>();
   for (const auto g : s[6].cast<py::list>())
@@ -226,7 +228,7 @@ py_result result_of_state(const py::tuple& s) {
     std::memcpy(t->values.data(), bytes.data(), t->values.size() * sizeof(double));
     r.trace = std::move(t);
   }
-  if (version == 2) r.run.warnings = s[8].cast<std::vector<std::string>>();
+  r.run.warnings = s[8].cast<std::vector<std::string>>();
   return r;
 }
 
@@ -466,8 +468,8 @@ PYBIND11_MODULE(_hevsim, m) {
       .def_property_readonly("delta_soc", [](const py_result& r) { return optional_value(r.figures().delta_soc); })
       .def_property_readonly("initial_soc", [](const py_result& r) { return r.run.initial_soc; })
       .def_property_readonly("final_soc", [](const py_result& r) { return r.run.final_soc; })
-      .def_property_readonly("engine_output_J", [](const py_result& r) { return r.run.engine_output_J; })
-      .def_property_readonly("motor_electrical_J", [](const py_result& r) { return r.run.motor_electrical_J; })
+      .def_property_readonly("fuel_converter_J", [](const py_result& r) { return r.run.fuel_converter_J; })
+      .def_property_readonly("machine_electrical_J", [](const py_result& r) { return r.run.machine_electrical_J; })
       .def_property_readonly("balance_residual", [](const py_result& r) { return r.run.balance_residual(); })
       .def_property_readonly("unserved_share", [](const py_result& r) { return hevsim::io::unserved_share(r.run); })
       // The parts of the --json record (io::run_record), as dicts.

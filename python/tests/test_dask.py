@@ -20,8 +20,8 @@ except ImportError as e:  # scripts/deps installs it: a missing package is a fai
 
 
 NUMERIC_FIELDS = ("duration_s", "distance_m", "distance_km", "fuel_J", "fuel_L", "fuel_MJ", "L_per_100km", "mpge",
-                  "mpg", "kWh_per_mi", "delta_soc", "initial_soc", "final_soc", "engine_output_J",
-                  "motor_electrical_J", "balance_residual", "unserved_share")
+                  "mpg", "kWh_per_mi", "delta_soc", "initial_soc", "final_soc", "fuel_converter_J",
+                  "machine_electrical_J", "balance_residual", "unserved_share")
 
 
 def _bits(x):

@@ -87,10 +87,16 @@ def test_warnings_point_at_the_callers_line():
     assert all(w.filename == __file__ for w in seen), [w.filename for w in seen]
 
 
-def test_a_result_pickled_before_warnings_loads_with_none():
+def test_a_result_pickled_by_an_older_version_is_refused():
+    # Version 3 (the parts' counters carry their kind, a component's counters
+    # are its part's) cannot read the layouts of versions 1 and 2.
     r = hevsim.simulate(CAR, "udds")
     state = r.__getstate__()
-    assert state[0] == 2 and len(state) == 9
+    assert state[0] == 3 and len(state) == 9
     old = hevsim.Result.__new__(hevsim.Result)
-    old.__setstate__((1,) + tuple(state[1:8]))  # the version-1 layout: no warnings item
-    assert old == r and old.warnings == []
+    for version, items in ((1, state[1:8]), (2, state[1:9])):
+        with pytest.raises(RuntimeError, match="unknown pickle state"):
+            old.__setstate__((version,) + tuple(items))
+    again = hevsim.Result.__new__(hevsim.Result)
+    again.__setstate__(state)
+    assert again == r

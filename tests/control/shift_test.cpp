@@ -329,47 +329,55 @@ TEST_CASE("hysteresis_shift: after an up-shift the down-shift rule is not met at
 // note_gear: shift and reversal bookkeeping
 // ---------------------------------------------------------------------------
 
+namespace {
+/// A gearbox's two events, as the part holding it declares them.
+struct shift_book {
+  hevsim::part_count shifts, reversals;
+  [[nodiscard]] hevsim::shift_events events() noexcept { return {shifts, reversals}; }
+};
+}  // namespace
+
 TEST_CASE("note_gear: a shift that undoes one within 3 s counts as a reversal") {
-  hevsim::step_events ev{};
+  shift_book ev;
   hevsim::gear_state s;
   s.gear = 3;
   s.last_shift_direction = 1;  // the last shift was an up-shift...
   s.since_shift_s = 2.0;       // ...2 s ago
-  hevsim::note_gear(s, 2, 1.0, ev);
-  CHECK(ev.shifted);
-  CHECK(ev.shift_reversal);  // down after up within 3 s
+  hevsim::note_gear(s, 2, 1.0, ev.events());
+  CHECK(ev.shifts.hit);
+  CHECK(ev.reversals.hit);  // down after up within 3 s
   CHECK(s.gear == 2);
   CHECK(s.last_shift_direction == -1);
   CHECK(s.since_shift_s == doctest::Approx(1.0));  // reset to 0, then one step of 1 s
 }
 
 TEST_CASE("note_gear: a reversal after more than 3 s is only a shift") {
-  hevsim::step_events ev{};
+  shift_book ev;
   hevsim::gear_state s;
   s.gear = 3;
   s.last_shift_direction = 1;
   s.since_shift_s = 4.0;  // outside the 3 s window
-  hevsim::note_gear(s, 2, 1.0, ev);
-  CHECK(ev.shifted);
-  CHECK_FALSE(ev.shift_reversal);
+  hevsim::note_gear(s, 2, 1.0, ev.events());
+  CHECK(ev.shifts.hit);
+  CHECK_FALSE(ev.reversals.hit);
 }
 
 TEST_CASE("note_gear: two shifts in the same direction are not a reversal and holding runs the timer") {
-  hevsim::step_events ev{};
+  shift_book ev;
   hevsim::gear_state s;
   s.gear = 3;
   s.last_shift_direction = 1;
   s.since_shift_s = 1.0;
-  hevsim::note_gear(s, 4, 1.0, ev);  // up after up
-  CHECK(ev.shifted);
-  CHECK_FALSE(ev.shift_reversal);
-  hevsim::step_events hold{};
-  hevsim::note_gear(s, 4, 1.0, hold);  // no change
-  CHECK_FALSE(hold.shifted);
+  hevsim::note_gear(s, 4, 1.0, ev.events());  // up after up
+  CHECK(ev.shifts.hit);
+  CHECK_FALSE(ev.reversals.hit);
+  shift_book hold;
+  hevsim::note_gear(s, 4, 1.0, hold.events());  // no change
+  CHECK_FALSE(hold.shifts.hit);
   CHECK(s.since_shift_s == doctest::Approx(2.0));  // 0 at the shift, +1, +1
-  hevsim::step_events first{};
+  shift_book first;
   hevsim::gear_state fresh;  // no shift yet: direction 0
-  hevsim::note_gear(fresh, 2, 1.0, first);
-  CHECK(first.shifted);
-  CHECK_FALSE(first.shift_reversal);
+  hevsim::note_gear(fresh, 2, 1.0, first.events());
+  CHECK(first.shifts.hit);
+  CHECK_FALSE(first.reversals.hit);
 }

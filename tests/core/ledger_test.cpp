@@ -17,7 +17,7 @@ energy_accounts balanced_flows() {
   f.sinks.aero = 300.0;
   f.sinks.rolling = 200.0;
   f.sinks.brakes = 100.0;
-  f.sinks.engine_loss = 300.0;
+  f.sinks.fuel_converter_loss = 300.0;
   f.stored.kinetic = 150.0;
   f.stored.potential = -50.0;
   return f;
@@ -47,7 +47,7 @@ TEST_CASE("energy_accounts: add integrates flows over the step time") {
   l.add(balanced_flows(), 0.5);  // and another 0.5 s: 2.5 s in all
   CHECK(l.sources.fuel == doctest::Approx(2500.0));   // 1000 W · 2.5 s
   CHECK(l.sinks.aero == doctest::Approx(750.0));      // 300 W · 2.5 s
-  CHECK(l.sinks.engine_loss == doctest::Approx(750.0));
+  CHECK(l.sinks.fuel_converter_loss == doctest::Approx(750.0));
   CHECK(l.stored.potential == doctest::Approx(-125.0));  // −50 W · 2.5 s
   CHECK(l.total_sinks() == doctest::Approx(2250.0));     // 900 W · 2.5 s
   CHECK(l.residual() == doctest::Approx(0.0));
@@ -61,12 +61,12 @@ TEST_CASE("energy_accounts: every source, sink and store member takes part in th
   f.sinks.aero = 1.0;
   f.sinks.rolling = 2.0;
   f.sinks.brakes = 4.0;
-  f.sinks.engine_loss = 8.0;
+  f.sinks.fuel_converter_loss = 8.0;
   f.sinks.clutch = 16.0;
   f.sinks.gearbox = 32.0;
   f.sinks.final_drive = 64.0;
   f.sinks.accessories = 128.0;
-  f.sinks.motor_loss = 256.0;
+  f.sinks.machine_loss = 256.0;
   f.sinks.generator_loss = 512.0;
   f.sinks.battery_loss = 1024.0;
   f.stored.kinetic = 1.0;
@@ -93,7 +93,7 @@ TEST_CASE("energy_accounts: a ledger without fuel is judged on the scale of its 
   // An EV-like step: the battery gives 500 W (Δstored = −500), 490 W reach the sinks.
   energy_accounts f;
   f.stored.battery = -500.0;
-  f.sinks.motor_loss = 90.0;
+  f.sinks.machine_loss = 90.0;
   f.sinks.aero = 400.0;
   CHECK(f.residual() == doctest::Approx(10.0));  // 0 − 490 − (−500)
   CHECK(f.relative_residual() == doctest::Approx(0.02));  // 10 / max(0, 490, 500)

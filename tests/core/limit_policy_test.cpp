@@ -1,17 +1,23 @@
 // Unit tests for core/limit_policy.hpp: the default policy (limit and
-// count, in run_counters) and fail_on_limits, on a toy powertrain whose
-// limit events are set by hand, and on the bus and thesis battery.
+// count, in run_counters and the parts' books) and fail_on_limits, on a toy
+// powertrain whose limit events are set by hand, and on the bus and thesis battery.
 #include <doctest/doctest.h>
+
+#include <boost/hana/at.hpp>
+#include <boost/hana/define_struct.hpp>
+#include <boost/hana/tuple.hpp>
 
 #include <hevsim/components/battery.hpp>
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/ledger.hpp>
 #include <hevsim/core/limit_policy.hpp>
+#include <hevsim/core/part_ledger.hpp>
 #include <hevsim/core/recorder.hpp>
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/simulate.hpp>
 #include <hevsim/thesis/electric_bus.hpp>
 
+#include <array>
 #include <cstddef>
 #include <string>
 
@@ -24,14 +30,25 @@ using hevsim::run_failed;
 
 namespace {
 
+/// A machine's events, as the part holding it declares them.
+struct machine_book {
+  BOOST_HANA_DEFINE_STRUCT(machine_book,
+    (hevsim::part_limit, torque_limit),  ///< excess N·m
+    (hevsim::part_edge, map_edge)
+  );
+};
+
 struct toy_output {
   hevsim::energy_accounts flows{};
   hevsim::step_events events{};
-  double crank_W = 0.0;
+  double fuel_converter_W = 0.0;
+  boost::hana::tuple<machine_book> parts{};
+  static constexpr std::array<const char*, 1> part_book_names() noexcept { return {"motor"}; }
 };
 
 // From step 3 on the trace is missed by 100·k W (booked as unserved, so
-// the balance closes); at step 4 the motor is 7 N·m over its envelope.
+// the balance closes); at step 4 the motor is 7 N·m over its envelope, at
+// step 5 its look-up is held at its map's edge.
 struct limited_powertrain {
   using state_type = int;
   using output_type = toy_output;
@@ -47,10 +64,8 @@ struct limited_powertrain {
       o.flows.sources.unserved = missed;
       o.flows.sinks.brakes = missed;
     }
-    if (k == 4) {
-      o.events.motor_torque_limited = true;
-      o.events.motor_torque_excess_Nm = 7.0;
-    }
+    if (k == 4) boost::hana::at_c<0>(o.parts).torque_limit.raise(7.0);
+    if (k == 5) boost::hana::at_c<0>(o.parts).map_edge.raise();
     return o;
   }
   [[nodiscard]] hevsim::reporting_units conventions() const { return {}; }
@@ -90,8 +105,12 @@ TEST_CASE("limit policy: the default limits and counts trace misses in steps and
   CHECK(m.worst == doctest::Approx(500.0));        // 100 · 5 W
   CHECK(m.energy_J == doctest::Approx(600.0));     // (300 + 400 + 500) W · 0.5 s
   CHECK(r.ledger.sources.unserved == doctest::Approx(600.0));
-  CHECK(r.counters.motor_torque_limit.steps == 1);
-  CHECK(r.counters.motor_torque_limit.worst == doctest::Approx(7.0));
+  const hevsim::named_counter* t = r.parts.counter("motor.torque_limit");
+  REQUIRE(t != nullptr);
+  CHECK(t->kind == hevsim::event_kind::limit);
+  CHECK(t->counter.steps == 1);
+  CHECK(t->counter.worst == doctest::Approx(7.0));
+  CHECK(r.parts.counter("motor.map_edge")->counter.steps == 1);
 }
 
 TEST_CASE("limit policy: fail_on_limits stops at the first limited step naming time and step and size") {
@@ -124,11 +143,22 @@ TEST_CASE("limit policy: fail_on_limits ignores the kinds left out of its set") 
     FAIL("no run_failed");
   } catch (const run_failed& e) {
     CHECK(e.step() == 4);
-    CHECK(e.hit().kind == limit_kind::motor_torque);
-    CHECK(hevsim_test::contains(e.what(), "motor torque limit by 7 N·m"));
+    CHECK(e.hit().kind == limit_kind::part_limit);
+    CHECK(e.hit().part_event == "motor.torque_limit");
+    CHECK(hevsim_test::contains(e.what(), "part limit 'motor.torque_limit' by 7"));
+  }
+  // The map edge at step 5 stops a run only when edges are asked for.
+  try {
+    (void)hevsim::simulate(limited_powertrain{}, six_samples(),
+                           fail_on_limits<>({}, limit_set{limit_kind::part_edge}));
+    FAIL("no run_failed");
+  } catch (const run_failed& e) {
+    CHECK(e.step() == 5);
+    CHECK(e.hit().kind == limit_kind::part_edge);
+    CHECK(hevsim_test::contains(e.what(), "map edge 'motor.map_edge'"));
   }
   // With neither, the run completes and still counts every limit.
-  const limit_set neither = no_trace.without(limit_kind::motor_torque);
+  const limit_set neither = no_trace.without(limit_kind::part_limit);
   counting_recorder inner;
   const hevsim::run_result r =
       hevsim::simulate(limited_powertrain{}, six_samples(), fail_on_limits<counting_recorder&>(inner, neither));
@@ -140,10 +170,12 @@ TEST_CASE("limit policy: fail_on_limits ignores the kinds left out of its set") 
 TEST_CASE("limit policy: a clean step has no limit and map edges are outside the default set") {
   hevsim::step_events e;
   CHECK_FALSE(hevsim::first_limit(e).has_value());
-  e.engine_map_clamped = true;
-  CHECK_FALSE(hevsim::first_limit(e, limit_set::demands()).has_value());
-  REQUIRE(hevsim::first_limit(e, limit_set::all()).has_value());
-  CHECK(hevsim::first_limit(e, limit_set::all())->kind == limit_kind::engine_map_edge);
+  CHECK_FALSE(limit_set::demands().contains(limit_kind::part_edge));
+  CHECK(limit_set::all().contains(limit_kind::part_edge));
+  CHECK(limit_set::demands().contains(limit_kind::part_limit));
+  e.soc_limited = true;
+  REQUIRE(hevsim::first_limit(e).has_value());
+  CHECK(hevsim::first_limit(e)->kind == limit_kind::soc);
   CHECK(limit_set{limit_kind::soc}.contains(limit_kind::soc));
   CHECK_FALSE(limit_set{limit_kind::soc}.contains(limit_kind::battery_power));
 }

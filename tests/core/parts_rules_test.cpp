@@ -68,7 +68,7 @@ using toy_genset = genset<toy_engine>;
 // One genset step at sample k; returns the power drawn from the bus.
 struct genset_step {
   step_book book{};
-  no_part_book own{};
+  book_of<toy_genset> own{};
   toy_genset::signals_type signals{};
   double bus_W = 0.0;
 };
@@ -167,7 +167,7 @@ TEST_CASE("genset: a cold idling engine burns its idle fuel times the cold-start
   const genset_step first = run_genset(g, s, cold, 0, idle);
   CHECK(first.signals.fuel_W == doctest::Approx(4000.0));
   CHECK(first.bus_W == 0.0);
-  CHECK(first.book.events.engine_on);
+  CHECK(first.own.on.hit);
   const genset_step second = run_genset(g, s, cold, 1, idle);
   CHECK(second.signals.fuel_W == doctest::Approx(2000.0 * (2.0 - 1.0 / 240.0)));
   engine_run_state w;
@@ -198,8 +198,8 @@ TEST_CASE("genset: a set point above the full-load curve is held on it, the exce
   const drive_cycle warm = cycle_of(1.0, false);
   engine_run_state s;
   const genset_step st = run_genset(g, s, warm, 0, {engine_mode::deliver, 40000.0, 200.0});
-  CHECK(st.book.events.engine_torque_limited);
-  CHECK(st.book.events.engine_torque_excess_Nm == doctest::Approx(50.0));
+  CHECK(st.own.torque_limit.hit);
+  CHECK(st.own.torque_limit.excess == doctest::Approx(50.0));
   CHECK(st.signals.engine_Nm == doctest::Approx(150.0));
   CHECK(st.signals.fuel_W == doctest::Approx(92000.0));
 }

@@ -41,7 +41,7 @@ struct toy_point {
 struct toy_output {
   energy_accounts flows{};
   step_events events{};
-  double crank_W = 0.0;
+  double fuel_converter_W = 0.0;
   toy_point point{};
   boost::hana::tuple<toy_book> parts{};
   static constexpr std::array<const char*, 1> part_book_names() noexcept { return {"toy"}; }
@@ -137,7 +137,8 @@ TEST_CASE("simulate: a part's own accounts and limits are integrated over a half
   CHECK(r.balance_residual() < 1e-12);  // 2000 − 1000 − 600 − 400 = 0
   const named_counter* over = r.parts.counter("toy.overload");
   REQUIRE(over);
-  CHECK(over->limit);
+  CHECK(over->kind == event_kind::limit);
+  CHECK(over->is_limit());
   CHECK(over->counter.steps == 1);
   CHECK(over->counter.seconds == doctest::Approx(0.5));
   CHECK(over->counter.worst == 7.0);

@@ -2,22 +2,39 @@
 // powertrain whose every flow is a constant, so the run totals are products.
 #include <doctest/doctest.h>
 
+#include <boost/hana/at.hpp>
+#include <boost/hana/define_struct.hpp>
+#include <boost/hana/tuple.hpp>
+
 #include <hevsim/core/cycle.hpp>
 #include <hevsim/core/error.hpp>
 #include <hevsim/core/ledger.hpp>
+#include <hevsim/core/part_ledger.hpp>
 #include <hevsim/core/results.hpp>
 #include <hevsim/core/simulate.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <string>
 
 namespace {
 
+/// The toy's own events, as a part declares them.
+struct toy_book {
+  BOOST_HANA_DEFINE_STRUCT(toy_book,
+    (hevsim::part_count, shifts),
+    (hevsim::part_count, on),
+    (hevsim::part_count, reversals)
+  );
+};
+
 struct toy_output {
   hevsim::energy_accounts flows{};
   hevsim::step_events events{};
-  double crank_W = 0.0;
+  double fuel_converter_W = 0.0;
+  boost::hana::tuple<toy_book> parts{};
+  static constexpr std::array<const char*, 1> part_book_names() noexcept { return {"toy"}; }
 };
 
 // 100 W of fuel → 60 W aero + 40 W kinetic; shifts on odd samples; crank
@@ -33,14 +50,15 @@ struct toy_powertrain {
     o.flows.sources.fuel = 100.0;
     o.flows.sinks.aero = 60.0;
     o.flows.stored.kinetic = 40.0;
-    o.events.shifted = (k % 2) == 1;
-    o.events.engine_on = true;
+    auto& own = boost::hana::at_c<0>(o.parts);
+    own.shifts.raise_if((k % 2) == 1);
+    own.on.raise();
     if (k == 3) {
       o.events.unserved_W = 2.0;
       o.flows.sources.unserved = 2.0;
       o.flows.sinks.brakes = 2.0;
     }
-    o.crank_W = (k % 2) == 1 ? 10.0 : -10.0;
+    o.fuel_converter_W = (k % 2) == 1 ? 10.0 : -10.0;
     return o;
   }
   [[nodiscard]] hevsim::reporting_units conventions() const { return {1000.0, 1.0e6}; }  // "mile" 1 km, "gallon" 1 MJ
@@ -69,7 +87,7 @@ TEST_CASE("simulate: integrates constant flows over every sample of the cycle") 
   CHECK(r.ledger.relative_residual() < 1e-15);
   CHECK(r.distance_m == doctest::Approx(6.0));             // (0+2+4+4+2+0)·0.5
   CHECK(r.fuel_L == doctest::Approx(1.0e-5));              // 300 J / 3e7 J/L
-  CHECK(r.engine_output_J == doctest::Approx(15.0));       // only the +10 W samples: 3 · 10 · 0.5
+  CHECK(r.fuel_converter_J == doctest::Approx(15.0));       // only the +10 W samples: 3 · 10 · 0.5
 }
 
 TEST_CASE("simulate: counts limit hits in steps and seconds") {
@@ -77,13 +95,16 @@ TEST_CASE("simulate: counts limit hits in steps and seconds") {
   c.dt_s = 0.5;
   c.speed_mps = {0.0, 2.0, 4.0, 4.0, 2.0, 0.0};
   const hevsim::run_result r = hevsim::simulate(toy_powertrain{}, c);
-  CHECK(r.counters.shifts.steps == 3);  // k = 1, 3, 5
-  CHECK(r.counters.shifts.seconds == doctest::Approx(1.5));
-  CHECK(r.counters.engine_on.steps == 6);
+  REQUIRE(r.parts.counter("toy.shifts") != nullptr);
+  CHECK(r.parts.counter("toy.shifts")->counter.steps == 3);  // k = 1, 3, 5
+  CHECK(r.parts.counter("toy.shifts")->counter.seconds == doctest::Approx(1.5));
+  CHECK(r.parts.counter("toy.shifts")->kind == hevsim::event_kind::count);
+  CHECK(r.parts.counter("toy.on")->counter.steps == 6);
   CHECK(r.counters.trace_missed.steps == 1);
   CHECK(r.counters.trace_missed.worst == doctest::Approx(2.0));
   CHECK(r.counters.trace_missed.energy_J == doctest::Approx(1.0));  // 2 W · 0.5 s
-  CHECK(r.counters.shift_reversals.steps == 0);
+  CHECK(r.parts.counter("toy.reversals")->counter.steps == 0);
+  CHECK(r.parts.accounts.empty());  // events only: the balance is the core ledger's
 }
 
 TEST_CASE("simulate: reports fuel economy in the powertrain's own units") {
@@ -108,7 +129,7 @@ TEST_CASE("run_result: mpge is infinite and mean efficiency zero without fuel") 
   hevsim::run_result r;
   r.distance_m = 1000.0;
   CHECK(std::isinf(r.mpge()));
-  CHECK(r.mean_engine_efficiency() == 0.0);
+  CHECK(r.mean_fuel_converter_efficiency() == 0.0);
   hevsim::run_result z;
   CHECK(std::isnan(z.l_per_100km()));  // no distance
 }

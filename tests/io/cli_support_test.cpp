@@ -183,17 +183,21 @@ TEST_CASE("cli_support: a run fails its limits on a trace missed by > 2 % of roa
   r.fuel_J = 1000.0;
   CHECK(hevsim::io::limit_failures(r).empty());
   CHECK(hevsim::io::limits_hit(r) == "none");
-  r.counters.engine_torque_limit.hit(5.0, 2.0);
-  r.counters.shifts.hit(0.0, 1.0);
+  // A part's limit is listed, its activity is not.
+  hevsim::limit_counter torque, shifts;
+  torque.hit(5.0, 2.0);
+  shifts.hit(0.0, 1.0);
+  r.parts.counters.push_back({"engine.torque_limit", hevsim::event_kind::limit, torque});
+  r.parts.counters.push_back({"gearbox.shifts", hevsim::event_kind::count, shifts});
   CHECK(hevsim::io::limit_failures(r).empty());  // a torque limit is reported, not failed
-  CHECK(hevsim::io::limits_hit(r) == "engine_torque_limit 2 s");
+  CHECK(hevsim::io::limits_hit(r) == "engine.torque_limit 2 s");
   // 20 J of 1000 J road load not delivered: 2 %, not more, passes.
   r.counters.trace_missed.hit(20.0, 1.0, 20.0);
   r.ledger.sources.unserved = 20.0;
   r.ledger.sinks.brakes = 20.0;
   CHECK(hevsim::io::unserved_share(r) == doctest::Approx(0.02));
   CHECK(hevsim::io::limit_failures(r).empty());
-  CHECK(hevsim::io::limits_hit(r) == "trace_missed 1 s, engine_torque_limit 2 s");
+  CHECK(hevsim::io::limits_hit(r) == "trace_missed 1 s, engine.torque_limit 2 s");
   // 30 J fails, and so does a balance off by 1e-6.
   r.counters.trace_missed.hit(10.0, 1.0, 10.0);
   r.ledger.sources.unserved = 30.0;
@@ -215,7 +219,7 @@ TEST_CASE("cli_support: CSV fields and numbers") {
   CHECK(h.rfind("test_mass_kg,vehicle,cycle,distance_km,fuel_L,fuel_MJ,mpg,mpge,L_per_100km,kWh_per_mi,delta_soc,"
                 "balance_residual,unserved_share,trace_missed_s,",
                 0) == 0);
-  CHECK(contains(h, ",mode_load_levelling_s,limits_failed"));
+  CHECK(contains(h, ",energy_created_s,part_limits_s,limits_failed"));
 }
 
 TEST_CASE("cli_support: parse_sets refuses a path given twice, for_each_grid_spec names each point") {
@@ -285,12 +289,12 @@ TEST_CASE("cli_support: fuel must be finite and >= 0 (an EV's 0 passes), an inva
 TEST_CASE("cli_support: run_record is built from the ledger and limits records") {
   hevsim::run_result r;
   r.ledger.sources.fuel = 1000.0;
-  r.counters.shifts.hit(0.0, 1.0);
+  r.counters.soc_limit.hit(0.0, 1.0);
   const nlohmann::json j = hevsim::io::run_record(r);
   CHECK(j["ledger_J"] == hevsim::io::ledger_record(r.ledger));
   CHECK(j["ledger_J"]["sources"]["fuel"] == 1000.0);
   CHECK(j["limits"] == hevsim::io::limits_record(r.counters));
-  CHECK(j["limits"]["shifts"]["seconds"] == 1.0);
+  CHECK(j["limits"]["soc_limit"]["seconds"] == 1.0);
   CHECK(!j.contains("part_ledger_J"));
   CHECK(hevsim::io::part_ledger_record(r.parts) == nlohmann::json::object());
 }

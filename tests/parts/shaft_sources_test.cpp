@@ -164,7 +164,7 @@ TEST_CASE("P2 on the shaft: the engine delivers its command, the machine takes t
   CHECK(sig.drive.engine_rad_s == doctest::Approx(200.0));
   CHECK(sig.drive.fuel_W == doctest::Approx(38000.0));
   CHECK(o.flows.sinks.final_drive == doctest::Approx(2000.0));
-  CHECK(o.flows.sinks.motor_loss == doctest::Approx(8000.0 / 0.9 - 8000.0));
+  CHECK(o.flows.sinks.machine_loss == doctest::Approx(8000.0 / 0.9 - 8000.0));
   CHECK(sig.battery.terminal_W == doctest::Approx(8000.0 / 0.9));
   CHECK(o.flows.sources.unserved == 0.0);
   CHECK(residual(o) == doctest::Approx(0.0).epsilon(1e-12).scale(38000.0));
@@ -180,7 +180,7 @@ TEST_CASE("P2 on the shaft: a charge beyond the machine's envelope throttles the
   CHECK(o.point.drive.engine_Nm == doctest::Approx(125.0));
   CHECK(o.point.drive.fuel_W == doctest::Approx(77000.0));
   CHECK(o.point.battery.terminal_W == doctest::Approx(-18000.0));
-  CHECK(o.events.motor_torque_limited);
+  CHECK(boost::hana::at_c<2>(o.parts).torque_limit.hit);  // the machine's book (wheels, chain...)
   CHECK(o.flows.sources.unserved == doctest::Approx(0.0).scale(1.0));
   CHECK(residual(o) == doctest::Approx(0.0).epsilon(1e-12).scale(77000.0));
 }
@@ -196,7 +196,7 @@ TEST_CASE("P2 on the shaft: with the engine off the machine alone meets what it 
   CHECK(o.flows.sinks.final_drive == doctest::Approx(2000.0));
   CHECK(boost::hana::at_c<2>(o.point.chain).closed == 0.0);
   CHECK(o.point.drive.fuel_W == 0.0);
-  CHECK(o.events.motor_torque_limited);
+  CHECK(boost::hana::at_c<2>(o.parts).torque_limit.hit);
   CHECK(residual(o) == doctest::Approx(0.0).epsilon(1e-12).scale(30000.0));
 }
 
@@ -268,8 +268,9 @@ TEST_CASE("sources by name: a commanded torque beyond the envelope is held at it
                              toy_p4{toy_machine{}, 3.0, 1.0});
   const auto o = step(pt, 40000.0);
   CHECK(boost::hana::at_c<0>(o.point.chain).torque_Nm == doctest::Approx(100.0));
-  CHECK(o.events.motor_torque_limited);
-  CHECK(o.events.motor_torque_excess_Nm == doctest::Approx(50.0));
+  const auto& p4 = boost::hana::at_c<1>(o.parts);  // wheels, then the chain's first part
+  CHECK(p4.torque_limit.hit);
+  CHECK(p4.torque_limit.excess == doctest::Approx(50.0));
 }
 
 TEST_CASE("shaft_machine: unnamed by the manager, braking, it regenerates its brake share") {

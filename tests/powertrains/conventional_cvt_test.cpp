@@ -126,11 +126,11 @@ TEST_CASE("conventional with the thesis CVT books 150 W of transmission loss per
 
   // Step by step: nothing at k = 0, 150 W after, and the ratio history does not advance.
   conventional_state s = pt.initial_state(c);
-  const conventional_output o0 = pt.step(s, c, 0);
+  const auto o0 = pt.step(s, c, 0);
   CHECK(o0.flows.sinks.gearbox == 0.0);
   for (std::size_t k = 1; k < c.size(); ++k) {
     CAPTURE(k);
-    const conventional_output o = pt.step(s, c, k);
+    const auto o = pt.step(s, c, k);
     CHECK(o.flows.sinks.gearbox == 150.0);
     // The engine idles for the accessories and the 150 W: 500 + 150 = 650 W at the crankshaft.
     CHECK(o.point.engine_W == doctest::Approx(650.0).epsilon(1e-12));

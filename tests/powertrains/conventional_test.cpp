@@ -22,6 +22,7 @@
 #include <hevsim/powertrains/conventional.hpp>
 #include <hevsim/thesis/conventional.hpp>
 
+#include "support/test_support.hpp"
 #include "support/vehicles.hpp"
 
 #include <nlohmann/json.hpp>
@@ -88,7 +89,12 @@ default_passat_t default_passat() {
 drive_cycle ftp_with_soak() { return hevsim_test::ftp75_with_soak(); }
 
 drive_cycle data_cycle(const std::string& name) {
-  return io::load_cycle(std::string(HEVSIM_DATA_DIR) + "/cycles/" + name + ".csv");
+  // Appended piecewise: GCC 12 warns (-Warray-bounds, a false positive) on the chained operator+.
+  std::string path(HEVSIM_DATA_DIR);
+  path += "/cycles/";
+  path += name;
+  path += ".csv";
+  return io::load_cycle(path);
 }
 
 drive_cycle steady_45() { return steady_speed(45.0 * units::mph, 500.0, 1.0, "steady_45mph"); }
@@ -110,6 +116,15 @@ auto& gearbox_state(State& s) {
 template <class Out>
 const auto& gear_signals(const Out& o) {
   return boost::hana::at_c<0>(o.point.chain);
+}
+/// The gearbox's and the engine's books in a composed step (wheels, gearbox, engine, ...).
+template <class Out>
+const auto& gear_book(const Out& o) {
+  return boost::hana::at_c<1>(o.parts);
+}
+template <class Out>
+const auto& engine_book(const Out& o) {
+  return boost::hana::at_c<2>(o.parts);
 }
 
 }  // namespace
@@ -194,7 +209,7 @@ TEST_CASE("conventional: a steady 45 mph step of the default variant books the d
   // and needs ≈ 28 N·m, far below 0.9 of full load (≈ 178 N·m); there is no 6th.
   const double w_in = v / 0.33 * 4.8 * 0.741;
   CHECK(gear_signals(o).gear == 5.0);
-  CHECK_FALSE(o.events.shifted);
+  CHECK_FALSE(gear_book(o).shifts.hit);
   CHECK(gear_signals(o).input_rad_s == doctest::Approx(w_in).epsilon(1e-12));
   CHECK(o.point.drive.speed_rad_s == doctest::Approx(w_in).epsilon(1e-12));  // clutch engaged: above idle
 
@@ -211,18 +226,18 @@ TEST_CASE("conventional: a steady 45 mph step of the default variant books the d
   // Crankshaft: gearbox input plus accessories; torque = that / ω_in.
   const double shaft = gb_in + 500.0;
   CHECK(o.point.drive.crank_W == doctest::Approx(shaft).epsilon(1e-9));
-  CHECK(o.crank_W == doctest::Approx(shaft).epsilon(1e-9));
+  CHECK(o.fuel_converter_W == doctest::Approx(shaft).epsilon(1e-9));
   CHECK(o.point.drive.torque_Nm == doctest::Approx(shaft / w_in).epsilon(1e-9));  // ≈ 27.96 N·m
-  CHECK_FALSE(o.events.engine_torque_limited);
+  CHECK_FALSE(engine_book(o).torque_limit.hit);
 
   // Fuel from the engine component at that point; engine loss = fuel − crank.
   const double fuel = pt.drive().engine.fuel(w_in, shaft / w_in).fuel_W;
   CHECK(o.point.drive.fuel_W == doctest::Approx(fuel).epsilon(1e-9));
-  CHECK(o.flows.sinks.engine_loss == doctest::Approx(fuel - shaft).epsilon(1e-9));
+  CHECK(o.flows.sinks.fuel_converter_loss == doctest::Approx(fuel - shaft).epsilon(1e-9));
   CHECK(o.point.drive.efficiency == doctest::Approx(shaft / fuel).epsilon(1e-9));
   CHECK(o.point.drive.efficiency > 0.1);   // a diesel at 2070 rpm and light load:
   CHECK(o.point.drive.efficiency < 0.45);  // well inside physical limits
-  CHECK(o.events.engine_on);
+  CHECK(engine_book(o).on.hit);
   CHECK(std::abs(step_residual(o)) < 1e-9 * fuel);  // the step closes its own balance
 }
 
@@ -236,8 +251,8 @@ TEST_CASE("conventional: the default variant shifts from 4th to 5th at a steady 
   // 4th: 2070·0.888/0.741 = 2481 rpm, light load: no down-shift. 5th would turn at
   // 2070 rpm >= 1500 and need ≈ 28 N·m <= 0.6·178 N·m: up.
   CHECK(gear_signals(o).gear == 5.0);
-  CHECK(o.events.shifted);
-  CHECK_FALSE(o.events.shift_reversal);  // no earlier shift to reverse
+  CHECK(gear_book(o).shifts.hit);
+  CHECK_FALSE(gear_book(o).shift_reversals.hit);  // no earlier shift to reverse
   CHECK(gearbox_state(s).gear == 5);
   CHECK(gearbox_state(s).since_shift_s == doctest::Approx(1.0));  // reset to 0 at the shift, then one step of 1 s
   CHECK(gearbox_state(s).last_shift_direction == 1);
@@ -271,7 +286,7 @@ TEST_CASE("conventional: at launch below idle speed the default variant slips th
   CHECK(o.point.drive.crank_W == doctest::Approx(shaft).epsilon(1e-9));
   CHECK(o.point.drive.torque_Nm == doctest::Approx(shaft / w_idle).epsilon(1e-9));
   CHECK(o.flows.stored.kinetic == doctest::Approx(1474.0).epsilon(1e-12));  // m·a·V
-  CHECK_FALSE(o.events.engine_torque_limited);  // ≈ 44 N·m, well under full load
+  CHECK_FALSE(engine_book(o).torque_limit.hit);  // ≈ 44 N·m, well under full load
   CHECK(std::abs(step_residual(o)) < 1e-9 * o.flows.sources.fuel);
 }
 
@@ -375,7 +390,7 @@ TEST_CASE("conventional: at rest with the key on the default variant burns the m
   CHECK(o.point.drive.fuel_W == doctest::Approx(idle_fuel_W_by_hand()).epsilon(1e-12));
   // And the same as the component asked directly.
   CHECK(o.point.drive.fuel_W == doctest::Approx(pt.drive().engine.fuel(w_idle, 500.0 / w_idle).fuel_W).epsilon(1e-12));
-  CHECK(o.events.engine_map_extrapolated);  // below the lowest torque row
+  CHECK(engine_book(o).map_extrapolated.hit);  // below the lowest torque row
   CHECK(o.flows.sinks.brakes == 0.0);
   CHECK(o.flows.sinks.gearbox == 0.0);
   CHECK(o.flows.sinks.final_drive == 0.0);
@@ -394,9 +409,10 @@ TEST_CASE("conventional: every step of a climb beyond the engine's power is coun
   const double sin_t = 0.4 / std::sqrt(1.0 + 0.4 * 0.4);
   REQUIRE(1474.0 * 9.81 * sin_t * 20.0 > p_bound);
   const run_result r = simulate(default_passat(), c);
-  CHECK(r.counters.engine_torque_limit.steps == c.size());
-  CHECK(r.counters.engine_torque_limit.seconds == doctest::Approx(static_cast<double>(c.size()) * c.dt_s));
-  CHECK(r.counters.engine_torque_limit.worst > 0.0);
+  const limit_counter& t = hevsim_test::part_counter(r, "engine.torque_limit");
+  CHECK(t.steps == c.size());
+  CHECK(t.seconds == doctest::Approx(static_cast<double>(c.size()) * c.dt_s));
+  CHECK(t.worst > 0.0);
   CHECK(r.counters.trace_missed.steps == c.size());
   CHECK(r.ledger.relative_residual() < 1e-9);
 }
@@ -405,7 +421,7 @@ TEST_CASE("conventional: a 10 s standstill of the default variant burns 10 steps
   // The default variant books every sample k = 0..9, each for dt = 1 s.
   const run_result r = simulate(default_passat(), steady_speed(0.0, 10.0));
   CHECK(r.fuel_J == doctest::Approx(10.0 * idle_fuel_W_by_hand()).epsilon(1e-12));
-  CHECK(r.counters.engine_on.steps == 10);
+  CHECK(hevsim_test::part_counter(r, "engine.on").steps == 10);
   CHECK(r.distance_m == 0.0);
   CHECK(r.ledger.sinks.accessories == doctest::Approx(5000.0));  // 500 W · 10 s
   CHECK(r.ledger.relative_residual() < 1e-9);
@@ -425,7 +441,7 @@ TEST_CASE("conventional: with the key off the default variant burns no fuel") {
   c.key_on.assign(c.size(), 0);
   const run_result r = simulate(default_passat(), c);
   CHECK(r.fuel_J == 0.0);
-  CHECK(r.counters.engine_on.steps == 0);
+  CHECK(hevsim_test::part_counter(r, "engine.on").steps == 0);
   CHECK(r.ledger.sinks.accessories == 0.0);  // accessories off with the key
 }
 
@@ -443,15 +459,15 @@ TEST_CASE("conventional: a 10 s standstill of the thesis variant burns 9 steps o
   const auto pt = thesis_passat();
   const drive_cycle c = steady_speed(0.0, 10.0);
   conventional_state s;
-  const conventional_output first = pt.step(s, c, 0);
+  const auto first = pt.step(s, c, 0);
   CHECK(first.flows.sources.fuel == 0.0);  // k = 0: nothing
-  const conventional_output o = pt.step(s, c, 1);
+  const auto o = pt.step(s, c, 1);
   CHECK(o.point.engine_efficiency == doctest::Approx(eff00).epsilon(1e-12));
   CHECK(o.point.fuel_W == doctest::Approx(p_f).epsilon(1e-12));
 
   const run_result r = simulate(pt, c);
   CHECK(r.fuel_J == doctest::Approx(9.0 * p_f).epsilon(1e-12));
-  CHECK(r.counters.engine_on.steps == 9);
+  CHECK(hevsim_test::part_counter(r, "engine.on").steps == 9);
 }
 
 // ---------------------------------------------------------------------------
@@ -460,15 +476,15 @@ TEST_CASE("conventional: a 10 s standstill of the thesis variant burns 9 steps o
 
 TEST_CASE("conventional: on the FTP the default variant never reverses a shift within 3 s") {
   const run_result r = simulate(default_passat(), ftp_with_soak());
-  CHECK(r.counters.shifts.steps > 0);
-  CHECK(r.counters.shift_reversals.steps == 0);
+  CHECK(hevsim_test::part_counter(r, "gearbox.shifts").steps > 0);
+  CHECK(hevsim_test::part_counter(r, "gearbox.shift_reversals").steps == 0);
 }
 
 TEST_CASE("conventional: on the FTP the thesis variant hunts between gears") {
   // §9 item 12: with up at < 0.7 and down at > 0.8 of the torque axis, about
   // half of all shifts reverse within a few seconds.
   const run_result r = simulate(thesis_passat(), ftp_with_soak());
-  CHECK(r.counters.shift_reversals.steps > 50);
+  CHECK(hevsim_test::part_counter(r, "gearbox.shift_reversals").steps > 50);
 }
 
 // ---------------------------------------------------------------------------

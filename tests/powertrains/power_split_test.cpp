@@ -34,6 +34,7 @@
 #include <hevsim/powertrains/power_split.hpp>
 #include <hevsim/thesis/power_split.hpp>
 
+#include "support/test_support.hpp"
 #include "support/vehicles.hpp"
 
 #include <algorithm>
@@ -394,10 +395,10 @@ TEST_CASE("power_split with the default rules keeps the engine between idle and 
       // Idle within rounding of 1200 rpm counts as at idle, not below it.
       if (w > top * (1.0 + 1e-12) || w < idle * (1.0 - 1e-12)) ++outside;
     }
-    const run_counters& c = run.result.counters;
     // Mode 0 exactly when the engine is off, so the engine-on counter counts the non-ZEV rows.
-    CHECK(c.engine_on.steps == on);
-    CHECK(c.engine_speed_violation.steps == outside);
+    CHECK(hevsim_test::part_counter(run.result, "split.engine_on").steps == on);
+    CHECK(hevsim_test::part_counter(run.result, "split.engine_speed").steps == outside);
+    CHECK(hevsim_test::part_counter(run.result, "split.mode_zev").steps == run.trace.rows - on);
   }
 }
 
@@ -414,7 +415,7 @@ TEST_CASE("power_split with the default rules keeps MG1 within 5500 rpm or count
       // can sit at its limit but not beyond it by more than round-off.
       if (ws > limit * (1.0 + 1e-12)) ++beyond_round_off;
     }
-    CHECK(run.result.counters.mg1_speed_violation.steps == beyond);
+    CHECK(hevsim_test::part_counter(run.result, "split.mg1_speed").steps == beyond);
     CHECK(beyond_round_off == 0);
   }
 }
@@ -429,7 +430,7 @@ TEST_CASE("power_split with the default rules does not count MG1 held at its spe
     std::size_t beyond = 0;
     for (std::size_t k = 0; k < run.trace.rows; ++k)
       if (std::abs(at(k, "mg1_rad_s")) > limit * (1.0 + 1e-12)) ++beyond;
-    CHECK(run.result.counters.mg1_speed_violation.steps == beyond);
+    CHECK(hevsim_test::part_counter(run.result, "split.mg1_speed").steps == beyond);
   }
 }
 
@@ -458,7 +459,7 @@ TEST_CASE("power_split with the default rules keeps MG2 torque in its envelope a
     }
     CHECK(outside == 0);
     CHECK(not_at_edge == 0);
-    CHECK(run.result.counters.motor_torque_limit.steps == demand_beyond);
+    CHECK(hevsim_test::part_counter(run.result, "split.mg2_torque_limit").steps == demand_beyond);
     total_beyond += demand_beyond;
   }
   // US06 and HWFET ask for more than MG2 can give on some steps, so the counting was exercised.

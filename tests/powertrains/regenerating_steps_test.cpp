@@ -45,6 +45,11 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Core>
+#include <boost/hana/accessors.hpp>
+#include <boost/hana/first.hpp>
+#include <boost/hana/for_each.hpp>
+#include <boost/hana/second.hpp>
+#include <boost/hana/string.hpp>
 
 #include <hevsim/components/battery.hpp>
 #include <hevsim/components/engine_data.hpp>
@@ -67,7 +72,10 @@
 #include "support/test_support.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <utility>
 
 using namespace hevsim;
@@ -174,6 +182,29 @@ struct step_flows {
 
 using one_gear = stepped_gearbox<1>;
 
+/// Whether a step raised any of the named events ("<part>.<event>") of its
+/// parts' books; with `must_exist`, one of them must be in the books.
+template <class Out>
+bool raised(const Out& out, std::initializer_list<std::string_view> names, bool must_exist) {
+  bool any = false, found = false;
+  const auto books = Out::part_book_names();
+  std::size_t i = 0;
+  boost::hana::for_each(out.parts, [&](const auto& b) {
+    using B = std::remove_cvref_t<decltype(b)>;
+    boost::hana::for_each(boost::hana::accessors<B>(), [&](auto acc) {
+      const auto& m = boost::hana::second(acc)(b);
+      if constexpr (hevsim::detail::is_part_event<std::remove_cvref_t<decltype(m)>>::value) {
+        const std::string name = std::string(books[i]) + "." + boost::hana::to<const char*>(boost::hana::first(acc));
+        for (std::string_view n : names)
+          if (name == n) found = true, any = any || m.hit;
+      }
+    });
+    ++i;
+  });
+  if (must_exist) CHECK(found);
+  return any;
+}
+
 template <class PT>
 step_flows braking_step(const PT& pt, const drive_cycle& c) {
   auto s = pt.initial_state(c);
@@ -182,8 +213,8 @@ step_flows braking_step(const PT& pt, const drive_cycle& c) {
   const auto out = pt.step(s, c, 1);
   r.flows = out.flows;
   r.soc_after = pt.state_of_charge(s);
-  r.engine_on = out.events.engine_on;
-  r.motor_torque_limited = out.events.motor_torque_limited;
+  r.engine_on = raised(out, {"engine.on", "genset.on", "split.engine_on"}, false);  // an EV has no engine
+  r.motor_torque_limited = raised(out, {"motor.torque_limit", "split.mg2_torque_limit"}, true);
   return r;
 }
 
@@ -268,12 +299,12 @@ void check_no_negative_sink(const energy_accounts& f) {
   CHECK(s.aero >= 0.0);
   CHECK(s.rolling >= 0.0);
   CHECK(s.brakes >= 0.0);
-  CHECK(s.engine_loss >= 0.0);
+  CHECK(s.fuel_converter_loss >= 0.0);
   CHECK(s.clutch >= 0.0);
   CHECK(s.gearbox >= 0.0);
   CHECK(s.final_drive >= 0.0);
   CHECK(s.accessories >= 0.0);
-  CHECK(s.motor_loss >= 0.0);
+  CHECK(s.machine_loss >= 0.0);
   CHECK(s.generator_loss >= 0.0);
   CHECK(s.battery_loss >= 0.0);
   CHECK(f.sources.fuel >= 0.0);
@@ -285,7 +316,7 @@ void check_engine_off_accounts(const step_flows& r) {
   CHECK_FALSE(r.engine_on);
   CHECK(r.flows.sources.fuel == 0.0);
   CHECK(r.flows.sources.unserved == 0.0);
-  CHECK(r.flows.sinks.engine_loss == 0.0);
+  CHECK(r.flows.sinks.fuel_converter_loss == 0.0);
   CHECK(r.flows.sinks.generator_loss == 0.0);
   CHECK(r.flows.sinks.clutch == 0.0);
   CHECK(r.flows.stored.potential == 0.0);  // flat road
@@ -324,7 +355,7 @@ TEST_CASE("series_hybrid (default): a braking step books the final-drive loss as
   // Motor at ω = (10/0.30)·4.0·2.0·1.5 = 400 rad/s, T = −17 017.008/400 = −42.54 N·m, inside
   // its −300 N·m envelope. Generating: electrical = mechanical·η_m = −15 315.3072 W; loss 1 701.7008 W.
   const double motor_elec = gb_out * 0.90;
-  const double motor_loss = -gb_out * (1.0 - 0.90);
+  const double machine_loss = -gb_out * (1.0 - 0.90);
   // Bus: the motor's −15 315.3072 W plus 500 W of accessories; engine off, so the pack's terminal
   // power is −14 815.3072 W.
   const double p_batt = motor_elec + 500.0;
@@ -337,7 +368,7 @@ TEST_CASE("series_hybrid (default): a braking step books the final-drive loss as
   const double battery_loss = i * i * 0.2;
   // The hand numbers close on their own: what the wheels hand back ends in drag, rolling, the losses,
   // the accessories and the store.
-  CHECK(-kinetic == rel(aero + rolling + fd_loss + gb_loss + motor_loss + 500.0 + battery_loss - chemical));
+  CHECK(-kinetic == rel(aero + rolling + fd_loss + gb_loss + machine_loss + 500.0 + battery_loss - chemical));
 
   check_no_negative_sink(f);
   check_engine_off_accounts(r);
@@ -348,7 +379,7 @@ TEST_CASE("series_hybrid (default): a braking step books the final-drive loss as
   CHECK(f.sinks.final_drive == rel(fd_loss));
   CHECK(f.sinks.final_drive == rel(746.36));
   CHECK(f.sinks.gearbox == rel(gb_loss));
-  CHECK(f.sinks.motor_loss == rel(motor_loss));
+  CHECK(f.sinks.machine_loss == rel(machine_loss));
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(battery_loss));
   CHECK(f.stored.battery == rel(-chemical));
@@ -379,12 +410,12 @@ TEST_CASE("series_hybrid (default): above the 10 kW regen limit the friction bra
   const double gb_loss = -p_regen * 0.96 * (1.0 - 0.95);
   // Motor (T = −9 120/400 = −22.8 N·m): electrical −9 120·0.9 = −8 208 W, loss 912 W.
   const double motor_elec = gb_out * 0.90;
-  const double motor_loss = -gb_out * (1.0 - 0.90);
+  const double machine_loss = -gb_out * (1.0 - 0.90);
   // Pack: terminal −8 208 + 500 = −7 708 W at Voc 310.8 V, R 0.2 Ω: I = −24.417 A, loss 119.237 W.
   const double p_batt = motor_elec + 500.0;
   const double voc = (0.91 + 0.18 * 0.70) * 300.0;
   const double i = rint_current(voc, 0.2, p_batt);
-  CHECK(-kinetic == rel(aero + rolling + brakes + fd_loss + gb_loss + motor_loss + 500.0 + i * i * 0.2 - i * voc));
+  CHECK(-kinetic == rel(aero + rolling + brakes + fd_loss + gb_loss + machine_loss + 500.0 + i * i * 0.2 - i * voc));
 
   check_no_negative_sink(f);
   check_engine_off_accounts(r);
@@ -397,8 +428,8 @@ TEST_CASE("series_hybrid (default): above the 10 kW regen limit the friction bra
   CHECK(f.sinks.final_drive == rel(400.0));
   CHECK(f.sinks.gearbox == rel(gb_loss));
   CHECK(f.sinks.gearbox == rel(480.0));
-  CHECK(f.sinks.motor_loss == rel(motor_loss));
-  CHECK(f.sinks.motor_loss == rel(912.0));
+  CHECK(f.sinks.machine_loss == rel(machine_loss));
+  CHECK(f.sinks.machine_loss == rel(912.0));
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(i * i * 0.2));
   CHECK(f.stored.battery == rel(-i * voc));
@@ -428,11 +459,11 @@ TEST_CASE("series_hybrid (default): when the motor's regen envelope binds, the f
   const double gb_loss = -p_through * 0.96 * (1.0 - 0.95);
   // Motor: electrical −12 000·0.9 = −10 800 W, loss 1 200 W; pack terminal −10 300 W.
   const double motor_elec = p_motor_shaft * 0.90;
-  const double motor_loss = -p_motor_shaft * (1.0 - 0.90);
+  const double machine_loss = -p_motor_shaft * (1.0 - 0.90);
   const double p_batt = motor_elec + 500.0;
   const double voc = (0.91 + 0.18 * 0.70) * 300.0;
   const double i = rint_current(voc, 0.2, p_batt);
-  CHECK(-kinetic == rel(aero + rolling + brakes + fd_loss + gb_loss + motor_loss + 500.0 + i * i * 0.2 - i * voc));
+  CHECK(-kinetic == rel(aero + rolling + brakes + fd_loss + gb_loss + machine_loss + 500.0 + i * i * 0.2 - i * voc));
 
   check_no_negative_sink(f);
   check_engine_off_accounts(r);
@@ -440,7 +471,7 @@ TEST_CASE("series_hybrid (default): when the motor's regen envelope binds, the f
   CHECK(f.stored.kinetic == rel(kinetic));
   CHECK(f.sinks.aero == rel(aero));
   CHECK(f.sinks.rolling == rel(rolling));
-  CHECK(f.sinks.motor_loss == rel(motor_loss));
+  CHECK(f.sinks.machine_loss == rel(machine_loss));
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(i * i * 0.2));
   CHECK(f.stored.battery == rel(-i * voc));
@@ -473,7 +504,7 @@ TEST_CASE("electric_vehicle (default): a braking step multiplies by η_fd, η_gb
   // Motor at ω = (17/0.30)·5.0·1.8·1.0 = 510 rad/s, T = −84.13 N·m (inside −300 N·m); η 0.88:
   // electrical −37 758.2846 W, loss 5 148.857 W.
   const double motor_elec = gb_out * 0.88;
-  const double motor_loss = -gb_out * (1.0 - 0.88);
+  const double machine_loss = -gb_out * (1.0 - 0.88);
   // Pack terminal −37 758.2846 + 500 = −37 258.2846 W. Rint pack: Voc 25·12 = 300 V, R charging
   // 25·0.012 = 0.3 Ω: I = (300 − √(300² + 4·0.3·37 258.2846))/0.6 = −111.714 A; terminal voltage
   // 300 + 111.714·0.3 = 333.5 V < 375 V, so the pack accepts it all. Chemical I·η_c·Voc
@@ -484,7 +515,7 @@ TEST_CASE("electric_vehicle (default): a braking step multiplies by η_fd, η_gb
   const double battery_loss = i * i * 0.3 + -i * 300.0 * (1.0 - 0.95);
   CHECK(battery_loss == rel(chemical - p_batt));
   CHECK(300.0 - i * 0.3 < 375.0);
-  CHECK(-kinetic == rel(aero + rolling + fd_loss + gb_loss + motor_loss + 500.0 + battery_loss - chemical));
+  CHECK(-kinetic == rel(aero + rolling + fd_loss + gb_loss + machine_loss + 500.0 + battery_loss - chemical));
 
   check_no_negative_sink(f);
   check_engine_off_accounts(r);
@@ -494,7 +525,7 @@ TEST_CASE("electric_vehicle (default): a braking step multiplies by η_fd, η_gb
   CHECK(f.sinks.brakes == 0.0);
   CHECK(f.sinks.final_drive == rel(fd_loss));
   CHECK(f.sinks.gearbox == rel(gb_loss));
-  CHECK(f.sinks.motor_loss == rel(motor_loss));
+  CHECK(f.sinks.machine_loss == rel(machine_loss));
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(battery_loss));
   CHECK(f.stored.battery == rel(-chemical));
@@ -523,11 +554,11 @@ TEST_CASE("electric_vehicle (default): above the 10 kW regen limit the brakes ta
   const double gb_loss = 10000.0 * 0.97 * (1.0 - 0.93);
   const double gb_out = -10000.0 * 0.97 * 0.93;
   const double motor_elec = gb_out * 0.88;
-  const double motor_loss = -gb_out * (1.0 - 0.88);
+  const double machine_loss = -gb_out * (1.0 - 0.88);
   const double p_batt = motor_elec + 500.0;
   const double i = rint_current(300.0, 0.3, p_batt);
   const double chemical = i * 0.95 * 300.0;
-  CHECK(-kinetic == rel(aero + rolling + brakes + fd_loss + gb_loss + motor_loss + 500.0 + (chemical - p_batt) -
+  CHECK(-kinetic == rel(aero + rolling + brakes + fd_loss + gb_loss + machine_loss + 500.0 + (chemical - p_batt) -
                         chemical));
 
   check_no_negative_sink(f);
@@ -539,7 +570,7 @@ TEST_CASE("electric_vehicle (default): above the 10 kW regen limit the brakes ta
   CHECK(f.sinks.brakes == rel(37563.62));
   CHECK(f.sinks.final_drive == rel(fd_loss));
   CHECK(f.sinks.gearbox == rel(gb_loss));
-  CHECK(f.sinks.motor_loss == rel(motor_loss));
+  CHECK(f.sinks.machine_loss == rel(machine_loss));
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(chemical - p_batt));
   CHECK(f.stored.battery == rel(-chemical));
@@ -572,7 +603,7 @@ TEST_CASE("parallel_hybrid (default): an engine-off braking step books the final
   const double gb_out = fd_out * 0.95;
   const double gb_loss = -fd_out * (1.0 - 0.95);
   const double motor_elec = gb_out * 0.90;
-  const double motor_loss = -gb_out * (1.0 - 0.90);
+  const double machine_loss = -gb_out * (1.0 - 0.90);
   // Lead pack at SoC 0.85: Voc = (0.91 + 0.18·0.85)·300 = 318.9 V; charging above SoC 0.8, R = 3·0.1
   // = 0.3 Ω; terminal −14 815.3072 W: I = −44.587 A, chemical I·Voc = −14 218.898 W, loss I²R = 596.409 W.
   const double p_batt = motor_elec + 500.0;
@@ -580,7 +611,7 @@ TEST_CASE("parallel_hybrid (default): an engine-off braking step books the final
   const double i = rint_current(voc, 0.3, p_batt);
   const double chemical = i * voc;
   const double battery_loss = i * i * 0.3;
-  CHECK(-kinetic == rel(aero + rolling + fd_loss + gb_loss + motor_loss + 500.0 + battery_loss - chemical));
+  CHECK(-kinetic == rel(aero + rolling + fd_loss + gb_loss + machine_loss + 500.0 + battery_loss - chemical));
 
   check_no_negative_sink(f);
   check_engine_off_accounts(r);
@@ -590,7 +621,7 @@ TEST_CASE("parallel_hybrid (default): an engine-off braking step books the final
   CHECK(f.sinks.brakes == 0.0);
   CHECK(f.sinks.final_drive == rel(fd_loss));
   CHECK(f.sinks.gearbox == rel(gb_loss));
-  CHECK(f.sinks.motor_loss == rel(motor_loss));
+  CHECK(f.sinks.machine_loss == rel(machine_loss));
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(battery_loss));
   CHECK(f.stored.battery == rel(-chemical));
@@ -619,11 +650,11 @@ TEST_CASE("parallel_hybrid (default): above the 35 kW regen limit the brakes tak
   const double gb_loss = 35000.0 * 0.96 * (1.0 - 0.95);
   const double gb_out = -35000.0 * 0.96 * 0.95;
   const double motor_elec = gb_out * 0.90;
-  const double motor_loss = -gb_out * (1.0 - 0.90);
+  const double machine_loss = -gb_out * (1.0 - 0.90);
   const double p_batt = motor_elec + 500.0;
   const double voc = (0.91 + 0.18 * 0.85) * 300.0;  // 318.9 V, R 0.3 Ω
   const double i = rint_current(voc, 0.3, p_batt);
-  CHECK(-kinetic == rel(aero + rolling + brakes + fd_loss + gb_loss + motor_loss + 500.0 + i * i * 0.3 - i * voc));
+  CHECK(-kinetic == rel(aero + rolling + brakes + fd_loss + gb_loss + machine_loss + 500.0 + i * i * 0.3 - i * voc));
 
   check_no_negative_sink(f);
   check_engine_off_accounts(r);
@@ -636,8 +667,8 @@ TEST_CASE("parallel_hybrid (default): above the 35 kW regen limit the brakes tak
   CHECK(f.sinks.final_drive == rel(1400.0));
   CHECK(f.sinks.gearbox == rel(gb_loss));
   CHECK(f.sinks.gearbox == rel(1680.0));
-  CHECK(f.sinks.motor_loss == rel(motor_loss));
-  CHECK(f.sinks.motor_loss == rel(3192.0));
+  CHECK(f.sinks.machine_loss == rel(machine_loss));
+  CHECK(f.sinks.machine_loss == rel(3192.0));
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(i * i * 0.3));
   CHECK(f.stored.battery == rel(-i * voc));
@@ -675,7 +706,7 @@ TEST_CASE("parallel_hybrid (default): below 5 m/s a braking step sends all of th
   CHECK(f.sinks.brakes == rel(6275.745));
   CHECK(f.sinks.final_drive == 0.0);
   CHECK(f.sinks.gearbox == 0.0);
-  CHECK(f.sinks.motor_loss == 0.0);
+  CHECK(f.sinks.machine_loss == 0.0);
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(i * i * 0.1));
   CHECK(f.stored.battery == rel(-i * voc));
@@ -703,11 +734,11 @@ TEST_CASE("parallel_hybrid (default): when the motor's regen envelope binds with
   const double fd_loss = -p_through * (1.0 - 0.96);
   const double gb_loss = -p_through * 0.96 * (1.0 - 0.95);
   const double motor_elec = p_motor_shaft * 0.90;
-  const double motor_loss = -p_motor_shaft * (1.0 - 0.90);
+  const double machine_loss = -p_motor_shaft * (1.0 - 0.90);
   const double p_batt = motor_elec + 500.0;
   const double voc = (0.91 + 0.18 * 0.85) * 300.0;
   const double i = rint_current(voc, 0.3, p_batt);
-  CHECK(-kinetic == rel(aero + rolling + brakes + fd_loss + gb_loss + motor_loss + 500.0 + i * i * 0.3 - i * voc));
+  CHECK(-kinetic == rel(aero + rolling + brakes + fd_loss + gb_loss + machine_loss + 500.0 + i * i * 0.3 - i * voc));
 
   check_no_negative_sink(f);
   check_engine_off_accounts(r);
@@ -715,7 +746,7 @@ TEST_CASE("parallel_hybrid (default): when the motor's regen envelope binds with
   CHECK(f.stored.kinetic == rel(kinetic));
   CHECK(f.sinks.aero == rel(aero));
   CHECK(f.sinks.rolling == rel(rolling));
-  CHECK(f.sinks.motor_loss == rel(motor_loss));
+  CHECK(f.sinks.machine_loss == rel(machine_loss));
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(i * i * 0.3));
   CHECK(f.stored.battery == rel(-i * voc));
@@ -767,7 +798,7 @@ TEST_CASE("power_split_hybrid (default): an engine-off braking step books the fi
   CHECK(f.sinks.final_drive == rel(fd_loss));
   CHECK(f.sinks.final_drive == rel(746.36));
   CHECK(f.sinks.gearbox == 0.0);  // lossless planetary, and nothing turns the carrier
-  CHECK(f.sinks.motor_loss == rel(mg2_loss));
+  CHECK(f.sinks.machine_loss == rel(mg2_loss));
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(battery_loss));
   CHECK(f.stored.battery == rel(-chemical));
@@ -810,7 +841,7 @@ TEST_CASE("power_split_hybrid (default): when MG2's regen envelope binds, the fr
   CHECK(f.sinks.aero == rel(aero));
   CHECK(f.sinks.rolling == rel(rolling));
   CHECK(f.sinks.gearbox == 0.0);
-  CHECK(f.sinks.motor_loss == rel(mg2_loss));
+  CHECK(f.sinks.machine_loss == rel(mg2_loss));
   CHECK(f.sinks.accessories == 500.0);
   CHECK(f.sinks.battery_loss == rel(chemical - p_batt));
   CHECK(f.stored.battery == rel(-chemical));

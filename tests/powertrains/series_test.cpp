@@ -222,8 +222,10 @@ TEST_CASE("series: EV runs of both rule sets burn no fuel and end with a lower S
       CAPTURE(r.cycle);
       CHECK(r.fuel_J == 0.0);
       CHECK(r.ledger.sources.fuel == 0.0);
-      CHECK(r.engine_output_J == 0.0);
-      CHECK(r.counters.engine_on.steps == 0);
+      CHECK(r.fuel_converter_J == 0.0);
+      // The thesis's series layout keeps its engine's book (never on), the default EV has no engine.
+      const named_counter* on = r.parts.counter("engine.on");
+      CHECK((on == nullptr || on->counter.steps == 0));
       CHECK(r.initial_soc == 1.0);
       CHECK(r.final_soc < r.initial_soc);
       // With no fuel, the battery is the net source: it ends with less chemical energy.
@@ -286,8 +288,8 @@ TEST_CASE("series: a steady 45 mph step of the default EV draws motor electrical
   CHECK(out.flows.sinks.gearbox == rel(gb_in - fd_in));
   const motor_point mp = motor.run(w_m, t_m);
   CHECK(p.drive.electrical_W == rel(mp.electrical_W));
-  CHECK(out.motor_electrical_W == rel(mp.electrical_W));
-  CHECK(out.flows.sinks.motor_loss == rel(mp.electrical_W - gb_in));
+  CHECK(out.machine_electrical_W == rel(mp.electrical_W));
+  CHECK(out.flows.sinks.machine_loss == rel(mp.electrical_W - gb_in));
 
   // The chosen gear is within the 3 % hysteresis of the best feasible gear.
   for (std::size_t h = 1; h <= 5; ++h) {
@@ -300,7 +302,7 @@ TEST_CASE("series: a steady 45 mph step of the default EV draws motor electrical
 
   // Bus: no source on it, demand = motor electrical + 500 W of accessories.
   CHECK(out.flows.sources.fuel == 0.0);
-  CHECK(out.crank_W == 0.0);
+  CHECK(out.fuel_converter_W == 0.0);
   const double demand = mp.electrical_W + 500.0;
   CHECK(p.battery.terminal_W == rel(demand));
   CHECK(out.flows.sinks.accessories == 500.0);

@@ -25,7 +25,7 @@ static_assert(std::is_trivially_copyable_v<default_car::output_type>);
 
 // The per-step types stay trivially copyable: no hidden ownership on the hot path.
 static_assert(std::is_trivially_copyable_v<conventional_state>);
-static_assert(std::is_trivially_copyable_v<conventional_output>);
+static_assert(std::is_trivially_copyable_v<thesis_car::output_type>);
 static_assert(std::is_trivially_copyable_v<energy_accounts>);
 
 // Negative cases: each misses one requirement.
@@ -49,7 +49,7 @@ static_assert(!Gearbox<gearbox_without_final_drive>);
 
 struct powertrain_with_throwing_step {
   using state_type = conventional_state;
-  using output_type = conventional_output;
+  using output_type = thesis_car::output_type;
   state_type initial_state(const drive_cycle&) const { return {}; }
   output_type step(state_type&, const drive_cycle&, std::size_t) const { return {}; }  // not noexcept
   reporting_units conventions() const { return {}; }

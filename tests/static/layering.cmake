@@ -7,7 +7,11 @@
 # (control and io, and thesis and vehicle, are peers: neither includes the
 # other). The thesis's hand-written layouts (include/hevsim/thesis/) are
 # included only by the thesis examples, the tests and the benchmarks, never
-# by the command line, the Python module or the fuzz targets.
+# by the command line, the Python module or the fuzz targets. And the core
+# names no component: no "motor", "mg1", "mg2", "cvt", "planetary",
+# "engine" or "split" in core/ (a component's events and lines are its
+# part's, declared with the part; the core's ledger has roles: fuel
+# converter, machines, generators).
 #
 # Usage: cmake -D SOURCE_DIR=<repository> -P layering.cmake
 if(NOT SOURCE_DIR)
@@ -55,6 +59,19 @@ foreach(front IN ITEMS apps python fuzz)
       string(APPEND problems "\n  ${rel}: includes the thesis's layouts (${hits})")
     endif()
   endforeach()
+endforeach()
+
+# The core names no component.
+file(GLOB core_headers "${SOURCE_DIR}/include/hevsim/core/*.hpp")
+foreach(header IN LISTS core_headers)
+  file(READ "${header}" text)
+  string(TOLOWER "${text}" lower)
+  string(REGEX MATCHALL "[^\n]*(motor|mg1|mg2|cvt|planetary|engine|split)[^\n]*" hits "${lower}")
+  if(hits)
+    file(RELATIVE_PATH rel "${SOURCE_DIR}" "${header}")
+    string(REPLACE ";" "," hits "${hits}")
+    string(APPEND problems "\n  ${rel} names a component: ${hits}")
+  endif()
 endforeach()
 
 if(checked EQUAL 0)

@@ -3,7 +3,10 @@
 // and per-test temporary directories for loader tests.
 #include <Eigen/Core>
 
+#include <doctest/doctest.h>
+
 #include <hevsim/core/error.hpp>
+#include <hevsim/core/results.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -48,6 +51,14 @@ inline std::string write_file(const std::filesystem::path& path, const std::stri
   std::ofstream f(path, std::ios::binary);
   f << text;
   return path.string();
+}
+
+/// A part's counter of a run by name ("engine.on"); the run must have it.
+inline const hevsim::limit_counter& part_counter(const hevsim::run_result& r, const std::string& name) {
+  const hevsim::named_counter* c = r.parts.counter(name);
+  INFO("part counter '", name, "'");
+  REQUIRE(c != nullptr);
+  return c->counter;
 }
 
 }  // namespace hevsim_test

@@ -502,8 +502,8 @@ inline bool bit_identical(const run_result& a, const run_result& b) {
     same = same && std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
   };
   for (auto [x, y] : {std::pair{a.duration_s, b.duration_s}, {a.distance_m, b.distance_m}, {a.fuel_J, b.fuel_J},
-                      {a.fuel_L, b.fuel_L}, {a.engine_output_J, b.engine_output_J},
-                      {a.motor_electrical_J, b.motor_electrical_J}, {a.initial_soc, b.initial_soc},
+                      {a.fuel_L, b.fuel_L}, {a.fuel_converter_J, b.fuel_converter_J},
+                      {a.machine_electrical_J, b.machine_electrical_J}, {a.initial_soc, b.initial_soc},
                       {a.final_soc, b.final_soc}})
     eq(x, y);
   auto ledger_eq = [&](const auto& sa, const auto& sb) {

@@ -74,7 +74,7 @@ struct fake_pt {
   struct output_type {
     energy_accounts flows{};
     step_events events{};
-    double crank_W = 0.0;
+    double fuel_converter_W = 0.0;
     fake_point point{};
   };
   static constexpr double target = 0.6, F0 = 2000.0, gamma = 10000.0, beta = 0.0005;

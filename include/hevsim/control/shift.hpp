@@ -7,7 +7,7 @@
 
 #include <hevsim/components/gearbox.hpp>
 #include <hevsim/components/torque_envelope.hpp>
-#include <hevsim/core/results.hpp>
+#include <hevsim/core/part_ledger.hpp>
 #include <hevsim/core/units.hpp>
 
 namespace hevsim {
@@ -19,12 +19,19 @@ struct gear_state {
   int last_shift_direction = 0;  ///< +1 up, −1 down, 0 none yet
 };
 
+/// The events of a stepped gearbox, which the part holding it declares in its book.
+struct shift_events {
+  part_count& shifts;           ///< a gear change
+  part_count& shift_reversals;  ///< a change that undoes one made within the reversal window
+};
+
 /// Books a gear change: shift count, reversals within `window_s`, dwell timer.
-inline void note_gear(gear_state& s, std::size_t new_gear, double dt, step_events& ev, double window_s = 3.0) noexcept {
+inline void note_gear(gear_state& s, std::size_t new_gear, double dt, const shift_events& ev,
+                      double window_s = 3.0) noexcept {
   if (new_gear != s.gear) {
     const int dir = new_gear > s.gear ? 1 : -1;
-    ev.shifted = true;
-    ev.shift_reversal = s.last_shift_direction == -dir && s.since_shift_s <= window_s;
+    ev.shifts.raise();
+    ev.shift_reversals.raise_if(s.last_shift_direction == -dir && s.since_shift_s <= window_s);
     s.last_shift_direction = dir;
     s.since_shift_s = 0.0;
     s.gear = new_gear;

@@ -22,7 +22,7 @@ struct drive_cycle {
   std::vector<double> speed_mps;     ///< vehicle speed, m/s; >= 0, finite
   std::vector<std::uint8_t> key_on;  ///< 1 = key on; empty means on throughout
   std::vector<double> grade;         ///< road grade, rise/run; empty means flat
-  bool cold_start = false;           ///< the engine starts cold (the FTP's bag 1)
+  bool cold_start = false;           ///< the vehicle starts cold (the FTP's bag 1)
 
   [[nodiscard]] std::size_t size() const noexcept { return speed_mps.size(); }
   [[nodiscard]] double duration_s() const noexcept {

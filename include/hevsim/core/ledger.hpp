@@ -68,12 +68,12 @@ struct energy_sinks {
     (double, aero),           ///< aerodynamic drag
     (double, rolling),        ///< rolling resistance
     (double, brakes),         ///< friction brakes
-    (double, engine_loss),    ///< fuel power not delivered at the crankshaft (heat, friction)
+    (double, fuel_converter_loss),  ///< fuel power not delivered as shaft power (heat, friction)
     (double, clutch),         ///< clutch or torque-converter slip
-    (double, gearbox),        ///< gearbox or CVT
+    (double, gearbox),        ///< gearbox, belt or gear set
     (double, final_drive),    ///< final drive and differential
     (double, accessories),    ///< accessory load
-    (double, motor_loss),     ///< traction motor and controller
+    (double, machine_loss),   ///< electric machines driving or braking the shaft, and their inverters
     (double, generator_loss), ///< generator, alternator and rectifier
     (double, battery_loss)    ///< battery internal resistance
   );

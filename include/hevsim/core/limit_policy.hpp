@@ -2,7 +2,8 @@
 /// @file
 /// What a run does with a demand the vehicle cannot meet. simulate()'s own
 /// policy is *limit and count*: every component holds its demand at its
-/// limit, the step reports it in `step_events`, and `run_counters` adds up
+/// limit, the step reports it (the vehicle's own limits in `step_events`,
+/// a component's in its part's book), and the counters add up
 /// steps, seconds, the worst excess and the energy involved, so the result
 /// always shows them. `fail_on_limits` is the other policy: a recorder
 /// wrapper that stops the run with `run_failed` at the first step that hits
@@ -14,6 +15,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <hevsim/core/cycle.hpp>
@@ -24,32 +26,24 @@
 
 namespace hevsim {
 
-/// The limits a step can hit where the demand could not be met as asked.
+/// The limits a step can hit where the demand could not be met as asked:
+/// the vehicle's own (the trace, the storage), and those its parts declare
+/// (core/part_ledger.hpp: a component's torque, speed or ratio limit, a
+/// look-up held at its map's edge), named by the part.
 enum class limit_kind : std::uint8_t {
   trace_missed,    ///< power not delivered to the wheels or loads, W
-  engine_torque,   ///< demand above the engine's full-load torque, excess N·m
-  motor_torque,    ///< demand beyond the motor's torque envelope, excess N·m
-  battery_power,   ///< pack asked for more than it can deliver or accept (power or voltage limit), W
+  battery_power,   ///< the storage asked for more than it can deliver or accept (power or voltage limit), W
   soc,             ///< the step would have left the SoC window (shortfall W)
-  engine_speed,    ///< engine outside its speed range
-  mg1_speed,       ///< generator (MG1) beyond its speed limit
-  mg2_speed,       ///< motor (MG2) beyond its speed limit
-  cvt_ratio,       ///< the ratio policy wanted a ratio outside the CVT's range
-  engine_map_edge, ///< engine look-up outside its map, held at the edge
-  motor_map_edge,  ///< motor look-up outside its map (or a thesis fallback)
-  cvt_map_edge,    ///< CVT look-up outside its map, held at the edge
-  part_limit,      ///< a limit a part declared for itself (part_ledger.hpp), in its unit
+  part_limit,      ///< a demand a part refused (its `part_limit` event), in the part's unit
+  part_edge,       ///< a part's look-up held at its data's edge (its `part_edge` event)
 };
 
-inline constexpr std::size_t limit_kind_count = 13;
+inline constexpr std::size_t limit_kind_count = 5;
 
-/// Name of a limit, as messages print it.
+/// Name of a limit, as messages print it (a part's own limit adds its name).
 [[nodiscard]] constexpr const char* limit_name(limit_kind k) noexcept {
-  constexpr const char* names[limit_kind_count] = {
-      "trace missed",      "engine torque limit", "motor torque limit", "battery power limit",
-      "SoC limit",         "engine speed limit",  "MG1 speed limit",    "MG2 speed limit",
-      "CVT ratio limit",   "engine map edge",     "motor map edge",     "CVT map edge",
-      "part limit"};
+  constexpr const char* names[limit_kind_count] = {"trace missed", "battery power limit", "SoC limit", "part limit",
+                                                   "map edge"};
   return names[static_cast<std::size_t>(k)];
 }
 
@@ -68,9 +62,7 @@ class limit_set {
   }
   /// Every kind where a demand was refused (all but the map edges, where
   /// the demand was met from data held at the edge).
-  [[nodiscard]] static constexpr limit_set demands() noexcept {
-    return all().without(limit_kind::engine_map_edge).without(limit_kind::motor_map_edge).without(limit_kind::cvt_map_edge);
-  }
+  [[nodiscard]] static constexpr limit_set demands() noexcept { return all().without(limit_kind::part_edge); }
   [[nodiscard]] constexpr limit_set without(limit_kind k) const noexcept {
     limit_set s = *this;
     s.bits_ &= ~bit(k);
@@ -86,30 +78,18 @@ class limit_set {
 /// One limit a step hit and by how much (0 where the event has no size).
 struct limit_hit {
   limit_kind kind;
-  double size;       ///< in `unit`
-  const char* unit;  ///< "W", "N·m" or "" (no size)
-  const char* part_event = nullptr;  ///< part_limit: the event's name in its part's book
+  double size;       ///< in `unit` (a part's limit: in the unit its book documents)
+  const char* unit;  ///< "W", or "" (no size, or a part's own unit)
+  std::string part_event{};  ///< part_limit, part_edge: "<part>.<event>"
 };
 
-/// The first limit of `which` that a step hit, in limit_kind order, or none.
-[[nodiscard]] constexpr std::optional<limit_hit> first_limit(const step_events& e,
-                                                             limit_set which = limit_set::all()) noexcept {
-  const std::pair<bool, limit_hit> checks[limit_kind_count] = {
-      {e.unserved_W > 0.0, {limit_kind::trace_missed, e.unserved_W, "W"}},
-      {e.engine_torque_limited, {limit_kind::engine_torque, e.engine_torque_excess_Nm, "N·m"}},
-      {e.motor_torque_limited, {limit_kind::motor_torque, e.motor_torque_excess_Nm, "N·m"}},
-      {e.battery_power_limited, {limit_kind::battery_power, e.battery_shortfall_W, "W"}},
-      {e.soc_limited, {limit_kind::soc, e.battery_shortfall_W, "W"}},
-      {e.engine_speed_violation, {limit_kind::engine_speed, 0.0, ""}},
-      {e.mg1_speed_violation, {limit_kind::mg1_speed, 0.0, ""}},
-      {e.mg2_speed_violation, {limit_kind::mg2_speed, 0.0, ""}},
-      {e.cvt_ratio_limited, {limit_kind::cvt_ratio, 0.0, ""}},
-      {e.engine_map_clamped, {limit_kind::engine_map_edge, 0.0, ""}},
-      {e.motor_map_outside, {limit_kind::motor_map_edge, 0.0, ""}},
-      {e.cvt_map_outside, {limit_kind::cvt_map_edge, 0.0, ""}},
-  };
-  for (const auto& [hit, what] : checks)
-    if (hit && which.contains(what.kind)) return what;
+/// The first of the vehicle's own limits in `which` that a step hit, in limit_kind order, or none.
+[[nodiscard]] inline std::optional<limit_hit> first_limit(const step_events& e, limit_set which = limit_set::all()) {
+  if (e.unserved_W > 0.0 && which.contains(limit_kind::trace_missed))
+    return limit_hit{limit_kind::trace_missed, e.unserved_W, "W"};
+  if (e.battery_power_limited && which.contains(limit_kind::battery_power))
+    return limit_hit{limit_kind::battery_power, e.battery_shortfall_W, "W"};
+  if (e.soc_limited && which.contains(limit_kind::soc)) return limit_hit{limit_kind::soc, e.battery_shortfall_W, "W"};
   return std::nullopt;
 }
 
@@ -125,8 +105,11 @@ class run_failed : public std::runtime_error {
 
  private:
   static std::string message(const drive_cycle& c, std::size_t step, const limit_hit& h) {
-    const std::string size = *h.unit ? detail::concat(" by ", h.size, " ", h.unit) : std::string();
-    const std::string part = h.part_event ? detail::concat(" '", h.part_event, "'") : std::string();
+    // A part's own limit is sized in the unit its book documents.
+    const std::string size = *h.unit                                 ? detail::concat(" by ", h.size, " ", h.unit)
+                             : !h.part_event.empty() && h.size != 0.0 ? detail::concat(" by ", h.size)
+                                                                      : std::string();
+    const std::string part = h.part_event.empty() ? std::string() : detail::concat(" '", h.part_event, "'");
     return detail::concat("run failed: cycle '", c.name, "' at t = ", c.dt_s * static_cast<double>(step), " s (step ",
                           step, "): ", limit_name(h.kind), part, size);
   }
@@ -151,11 +134,18 @@ class fail_on_limits {
   void record(const drive_cycle& c, std::size_t k, const Out& out) {
     inner_.record(c, k, out);
     if (const std::optional<limit_hit> hit = first_limit(out.events, which_)) throw run_failed(c, k, *hit);
-    if constexpr (requires { detail::first_part_limit(out.parts, std::declval<double&>()); }) {
-      double excess = 0.0;
-      if (which_.contains(limit_kind::part_limit))
-        if (const char* name = detail::first_part_limit(out.parts, excess))
-          throw run_failed(c, k, limit_hit{limit_kind::part_limit, excess, "", name});
+    if constexpr (requires { out.parts; Out::part_book_names(); }) {
+      // Allocation-free unless a part's event fires.
+      auto part_event = [&](auto kind, limit_kind lk) {
+        constexpr event_kind K = decltype(kind)::value;
+        if (which_.contains(lk) && detail::any_part_event<K>(out.parts)) {
+          double excess = 0.0;
+          std::string name = detail::first_part_event<K>(out.parts, Out::part_book_names(), excess);
+          throw run_failed(c, k, limit_hit{lk, excess, "", std::move(name)});
+        }
+      };
+      part_event(std::integral_constant<event_kind, event_kind::limit>{}, limit_kind::part_limit);
+      part_event(std::integral_constant<event_kind, event_kind::edge>{}, limit_kind::part_edge);
     }
   }
   void finish(const run_result& r) { inner_.finish(r); }

@@ -5,14 +5,18 @@
 /// limit counters without a change to the core's fixed accounts.
 ///
 /// A part's *book* is a Hana struct whose members are `part_account<K>`
-/// (a flow in W per step, integrated to J per run) or `part_event_of<L>`
-/// (`part_limit`: a demand refused; `part_count`: an occurrence), counted
-/// like `run_counters`. A powertrain whose step output has a member `parts`,
-/// a `boost::hana::tuple` of such books, and a static `part_book_names()`,
+/// (a flow in W per step, integrated to J per run) or `part_event_of<K>`
+/// (`part_limit`: a demand refused; `part_edge`: a look-up held at its
+/// data's edge; `part_count`: an occurrence), counted like `run_counters`.
+/// A powertrain whose step output has a member `parts`, a
+/// `boost::hana::tuple` of such books, and a static `part_book_names()`,
 /// gets every member integrated by simulate() into `run_result::parts`
 /// (`part_totals`: accounts and counters named `<part>.<member>`);
 /// `run_result::balance_residual()` includes the accounts and
-/// `fail_on_limits` stops at a `part_limit`.
+/// `fail_on_limits` stops at a `part_limit` (or a `part_edge`, if asked).
+/// Every event of a component (a full-load limit, a speed limit, a ratio
+/// limit, a mode) is declared so, by the part that holds the component:
+/// the core names none.
 #include <boost/hana/accessors.hpp>
 #include <boost/hana/at.hpp>
 #include <boost/hana/define_struct.hpp>
@@ -23,6 +27,7 @@
 #include <boost/hana/string.hpp>
 #include <boost/hana/tuple.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -49,23 +54,36 @@ using part_source = part_account<account_kind::source>;
 using part_sink = part_account<account_kind::sink>;
 using part_storage = part_account<account_kind::storage>;
 
-/// An event a part raises in a step. `limit` events are demands the part
-/// refused (fail_on_limits stops a run at them); the others are counts.
-template <bool Limit>
+/// What an event a part raises means:
+/// - `limit`: a demand the part refused or held at its limit (fail_on_limits
+///   stops a run at one; the run verdict lists them);
+/// - `edge`: a look-up outside the part's data, met from the value held at
+///   the edge (listed and failable, but not a refused demand);
+/// - `count`: an activity (a start, a shift, a mode), only counted.
+enum class event_kind : std::uint8_t { limit, edge, count };
+
+/// An event a part raises in a step, of kind `K`.
+template <event_kind K>
 struct part_event_of {
-  static constexpr bool limit = Limit;
+  static constexpr event_kind kind = K;
   bool hit = false;
   double excess = 0.0;    ///< how far beyond the limit, in the unit the part documents
   double energy_W = 0.0;  ///< power involved (e.g. not delivered), W
 
+  /// Raises the event; raised again in the same step, it keeps the larger excess.
   constexpr void raise(double excess_ = 0.0, double energy_W_ = 0.0) noexcept {
+    excess = hit ? std::max(excess, excess_) : excess_;
+    energy_W = hit ? std::max(energy_W, energy_W_) : energy_W_;
     hit = true;
-    excess = excess_;
-    energy_W = energy_W_;
+  }
+  /// Raises the event if `cond` holds.
+  constexpr void raise_if(bool cond, double excess_ = 0.0) noexcept {
+    if (cond) raise(excess_);
   }
 };
-using part_limit = part_event_of<true>;  ///< a demand the part could not meet
-using part_count = part_event_of<false>; ///< an occurrence (a start, a mode)
+using part_limit = part_event_of<event_kind::limit>;  ///< a demand the part could not meet
+using part_edge = part_event_of<event_kind::edge>;    ///< a look-up held at its data's edge
+using part_count = part_event_of<event_kind::count>;  ///< an occurrence (a start, a mode)
 
 /// A book with no lines (parts that book only into the core accounts).
 struct no_part_book {
@@ -82,8 +100,10 @@ struct named_account {
 /// A part event's counter over a run, by name.
 struct named_counter {
   std::string name;  ///< "<part>.<member>"
-  bool limit = false;
+  event_kind kind = event_kind::count;
   limit_counter counter{};
+  /// A limit or an edge: what a run reports as limits hit (not an activity).
+  [[nodiscard]] bool is_limit() const noexcept { return kind != event_kind::count; }
 };
 
 /// Run totals of part books.
@@ -118,8 +138,8 @@ template <account_kind K>
 struct is_part_account<part_account<K>> : std::true_type {};
 template <class T>
 struct is_part_event : std::false_type {};
-template <bool L>
-struct is_part_event<part_event_of<L>> : std::true_type {};
+template <event_kind K>
+struct is_part_event<part_event_of<K>> : std::true_type {};
 
 /// Number of members of a Hana struct.
 template <class Book>
@@ -137,7 +157,7 @@ struct book_sums {
       const auto& m = boost::hana::second(acc)(b);
       using M = std::remove_cvref_t<decltype(m)>;
       static_assert(is_part_account<M>::value || is_part_event<M>::value,
-                    "a part book's members must be part_account<K> or part_event_of<L>");
+                    "a part book's members must be part_account<K> or part_event_of<K>");
       if constexpr (is_part_account<M>::value) J[i] += m.W * dt_s;
       else if (m.hit) events[i].hit(m.excess, dt_s, m.energy_W * dt_s);
       ++i;
@@ -159,7 +179,7 @@ struct book_sums {
       using M = std::remove_cvref_t<decltype(boost::hana::second(acc)(std::declval<const Book&>()))>;
       std::string name = std::string(part) + "." + boost::hana::to<const char*>(boost::hana::first(acc));
       if constexpr (is_part_account<M>::value) out.accounts.push_back({std::move(name), M::kind, J[i]});
-      else out.counters.push_back({std::move(name), M::limit, events[i]});
+      else out.counters.push_back({std::move(name), M::kind, events[i]});
       ++i;
     });
   }
@@ -218,24 +238,42 @@ void for_each_part_account(const Out& out, F&& f) {
   });
 }
 
-/// The first `limit` event raised in a tuple of books: its member name and size.
-template <class... Books>
-[[nodiscard]] const char* first_part_limit(const boost::hana::tuple<Books...>& books, double& excess) noexcept {
-  const char* found = nullptr;
+/// The first event of kind `K` raised in a tuple of books: its name
+/// ("<part>.<member>", from `names`) and size in `excess`, or empty.
+template <event_kind K, class Names, class... Books>
+[[nodiscard]] std::string first_part_event(const boost::hana::tuple<Books...>& books, const Names& names,
+                                           double& excess) {
+  std::string found;
+  std::size_t i = 0;
   boost::hana::for_each(books, [&](const auto& b) {
     using B = std::remove_cvref_t<decltype(b)>;
     boost::hana::for_each(boost::hana::accessors<B>(), [&](auto acc) {
       const auto& m = boost::hana::second(acc)(b);
       using M = std::remove_cvref_t<decltype(m)>;
-      if constexpr (is_part_event<M>::value && M::limit) {
-        if (!found && m.hit) {
-          found = boost::hana::to<const char*>(boost::hana::first(acc));
+      if constexpr (is_part_event<M>::value && M::kind == K) {
+        if (found.empty() && m.hit) {
+          found = std::string(names[i]) + "." + boost::hana::to<const char*>(boost::hana::first(acc));
           excess = m.excess;
         }
       }
     });
+    ++i;
   });
   return found;
+}
+
+/// Whether any event of kind `K` was raised in a tuple of books (no allocation).
+template <event_kind K, class... Books>
+[[nodiscard]] bool any_part_event(const boost::hana::tuple<Books...>& books) noexcept {
+  bool any = false;
+  boost::hana::for_each(books, [&](const auto& b) {
+    using B = std::remove_cvref_t<decltype(b)>;
+    boost::hana::for_each(boost::hana::accessors<B>(), [&](auto acc) {
+      using M = std::remove_cvref_t<decltype(boost::hana::second(acc)(b))>;
+      if constexpr (is_part_event<M>::value && M::kind == K) any = any || boost::hana::second(acc)(b).hit;
+    });
+  });
+  return any;
 }
 
 }  // namespace detail

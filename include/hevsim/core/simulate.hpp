@@ -35,7 +35,7 @@ concept Powertrain = requires(const P& p, typename P::state_type& s, const drive
   { p.fuel_J_per_L() } -> std::convertible_to<double>;
   { out.flows } -> std::convertible_to<energy_accounts>;
   { out.events } -> std::convertible_to<step_events>;
-  { out.crank_W } -> std::convertible_to<double>;
+  { out.fuel_converter_W } -> std::convertible_to<double>;
 };
 
 /// A step output whose parts keep books of their own (see part_ledger.hpp):
@@ -76,27 +76,27 @@ template <class P, class Recorder, class Step>
   energy_ledger ledger{};
   run_counters counters{};
   part_sums_of<typename P::output_type> part_sums{};
-  double engine_output_J = 0.0, distance_m = 0.0, motor_electrical_J = 0.0;
+  double fuel_converter_J = 0.0, distance_m = 0.0, machine_electrical_J = 0.0;
   const double dt = c.dt_s;
   for (std::size_t k = 0; k < c.size(); ++k) {
-    // Not const: GCC 12 does not split a const aggregate that a call
+    // Not const: GCC 12 does not break up a const aggregate that a call
     // constructs in place into registers (SRA), which left the step's
     // accounts in memory (4-5 % more instructions for a conventional car).
     typename P::output_type out = step(s, k);
     ledger.add(out.flows, dt);
     counters.record(out.events, dt);
     if constexpr (HasPartBooks<typename P::output_type>) part_sums.add(out.parts, dt);
-    engine_output_J += std::max(0.0, out.crank_W) * dt;
+    fuel_converter_J += std::max(0.0, out.fuel_converter_W) * dt;
     distance_m += c.speed_mps[k] * dt;
-    if constexpr (requires { out.motor_electrical_W; }) motor_electrical_J += out.motor_electrical_W * dt;
+    if constexpr (requires { out.machine_electrical_W; }) machine_electrical_J += out.machine_electrical_W * dt;
     rec.record(c, k, out);
   }
   r.ledger = ledger;
   r.counters = counters;
   if constexpr (HasPartBooks<typename P::output_type>) part_sums.write(P::output_type::part_book_names(), r.parts);
-  r.engine_output_J = engine_output_J;
+  r.fuel_converter_J = fuel_converter_J;
   r.distance_m = distance_m;
-  r.motor_electrical_J = motor_electrical_J;
+  r.machine_electrical_J = machine_electrical_J;
   return s;
 }
 /// "field: prepared value, vehicle value" for the first field in which two bodies differ.

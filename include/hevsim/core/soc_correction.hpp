@@ -58,7 +58,7 @@ struct zero_delta_result {
 /// < `tolerance`: first the fixed point "start where the last run ended",
 /// then bisection once the sign of ΔSoC has changed between two starts.
 /// Stops after `max_iterations` runs and says whether it converged. A run
-/// with no fuel (engine never on) cannot be corrected and stops at once.
+/// with no fuel (no fuel converter ever on) cannot be corrected and stops at once.
 template <class Run>
 [[nodiscard]] zero_delta_result zero_delta_soc(Run&& run, double initial_soc, double tolerance = 0.005,
                                                int max_iterations = 40, double soc_low = 0.05,

@@ -49,6 +49,12 @@ struct electric_machine {
       (double, efficiency)
     );
   };
+  struct book_type {
+    BOOST_HANA_DEFINE_STRUCT(book_type,
+      (part_limit, torque_limit),  ///< a torque asked beyond its envelope; excess N·m
+      (part_edge, map_edge)        ///< its efficiency look-up outside the map
+    );
+  };
 
   /// The machine whose map a shift policy consults.
   [[nodiscard]] const M& mover() const noexcept { return machine; }
@@ -85,20 +91,19 @@ struct electric_machine {
     auto& b = io.book;
     machine_preview v = first;
     if (first.excess_Nm > 0.0) {
-      b.events.motor_torque_limited = true;
-      b.events.motor_torque_excess_Nm = first.excess_Nm;
+      io.own.torque_limit.raise(first.excess_Nm);
       const double achievable = first.torque_Nm * first.speed_rad_s;
       if (achievable * first.demand_W > 0.0)
         v = preview(ctx, limit_at_wheels(dl, {first.speed_rad_s, first.demand_W}, achievable, b));
       // Round-off (or a limit of the other sign) can leave a sliver beyond the envelope: booked at the shaft.
     }
-    b.events.motor_map_outside = b.events.motor_map_outside || v.point.outside_map;
+    io.own.map_edge.raise_if(v.point.outside_map);
     b.flows.sources.unserved += v.missed_W;
     b.flows.sinks.brakes += v.braked_W;
     const double loss = v.point.electrical_W - v.point.mechanical_W;
     HEVSIM_LOSS(loss, v.point.mechanical_W);
-    b.flows.sinks.motor_loss += loss;
-    b.motor_electrical_W += v.point.electrical_W;
+    b.flows.sinks.machine_loss += loss;
+    b.machine_electrical_W += v.point.electrical_W;
     io.signals.speed_rad_s = v.speed_rad_s;
     io.signals.torque_Nm = v.torque_Nm;
     io.signals.electrical_W = v.point.electrical_W;

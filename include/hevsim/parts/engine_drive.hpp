@@ -59,6 +59,14 @@ struct engine_drive {
       (double, clutch_slip_W)
     );
   };
+  struct book_type {
+    BOOST_HANA_DEFINE_STRUCT(book_type,
+      (part_limit, torque_limit),       ///< demand above the full-load torque; excess N·m
+      (part_edge, map_edge),            ///< the fuel look-up held at the map's edge
+      (part_count, map_extrapolated),   ///< the look-up extrapolated (below the map's lowest torque row)
+      (part_count, on)                  ///< running
+    );
+  };
 
   void validate() const {
     if (!(accessory_W >= 0.0) || !std::isfinite(accessory_W))
@@ -133,16 +141,16 @@ struct engine_drive {
 
     double torque = w_e > 0.0 ? shaft_W / w_e : 0.0;
     if (w_e > 0.0) {  // full load: deliver what the engine can, count the rest as not delivered
-      const double held = within_full_load(engine, w_e, torque, b.events);
+      const double held = within_full_load(engine, w_e, torque, io.own.torque_limit);
       if (held < torque) b.flows.sources.unserved += (torque - held) * w_e;
       torque = held;
     }
     const double crank = torque * w_e;
     double fuel = 0.0;
     if (w_e > 0.0) {
-      const engine_fuel ef = running_engine_fuel(engine, cold_start, s, ctx, w_e, torque, b.events);
+      const engine_fuel ef = running_engine_fuel(engine, cold_start, s, ctx, w_e, torque, engine_events_of(io.own));
       fuel = ef.fuel_W;  // zero at or below the closed-throttle torque (fuel cut)
-      b.events.engine_map_extrapolated = ef.extrapolated && torque > 0.0;
+      io.own.map_extrapolated.raise_if(ef.extrapolated && torque > 0.0);
     } else {
       rest_engine(cold_start, s, ctx);
     }

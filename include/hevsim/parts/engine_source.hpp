@@ -49,6 +49,8 @@ struct engine_source {
   /// delivers at any shaft speed, at rest too; off, the machine drives alone.
   bool behind_clutch = true;
 
+  using book_type = engine_book;
+
   struct signals_type {
     BOOST_HANA_DEFINE_STRUCT(signals_type,
       (double, engine_mode),  ///< engine_mode: 0 off, 1 idle (declutched behind a clutch), 2 deliver
@@ -76,7 +78,7 @@ struct engine_source {
     const bool coupled = cmd.mode == engine_mode::deliver && v.engine_max_W > 0.0;
     const engine_mode mode = coupled ? engine_mode::deliver : is_running(cmd.mode) ? engine_mode::idle : engine_mode::off;
     const double w_e = coupled ? v.in.speed_rad_s : is_running(mode) ? engine.idle_speed() : 0.0;
-    double t_e = coupled ? within_full_load(engine, w_e, std::max(cmd.power_W, 0.0) / w_e, b.events) : 0.0;
+    double t_e = coupled ? within_full_load(engine, w_e, std::max(cmd.power_W, 0.0) / w_e, io.own.torque_limit) : 0.0;
     if constexpr (requires { engine.closed_throttle_torque(w_e); })
       if (coupled && cmd.power_W < 0.0) t_e = std::max(cmd.power_W / w_e, engine.closed_throttle_torque(w_e));
     // The shaft's balancing machine takes the rest; what it cannot absorb throttles the engine back.
@@ -84,7 +86,7 @@ struct engine_source {
     if (coupled) t_e = p_eng / w_e;
 
     double fuel = 0.0;
-    if (is_running(mode)) fuel = running_engine_fuel(engine, cold_start, s, ctx, w_e, t_e, b.events).fuel_W;
+    if (is_running(mode)) fuel = running_engine_fuel(engine, cold_start, s, ctx, w_e, t_e, engine_events_of(io.own)).fuel_W;
     else rest_engine(cold_start, s, ctx);
     book_engine(b, fuel, coupled ? p_eng : 0.0);
     auto& g = io.signals;
@@ -101,13 +103,14 @@ struct engine_source {
     auto& b = io.book;
     const bool delivers = cmd.mode == engine_mode::deliver && v.engine_max_W > 0.0;
     const double w_e = is_running(cmd.mode) ? v.in.speed_rad_s : 0.0;
-    double t_e = delivers ? within_full_load(engine, w_e, cmd.power_W / w_e, b.events) : 0.0;
+    double t_e = delivers ? within_full_load(engine, w_e, cmd.power_W / w_e, io.own.torque_limit) : 0.0;
     if constexpr (requires { engine.closed_throttle_torque(w_e); })
       if (delivers && cmd.power_W < 0.0) t_e = std::max(t_e, engine.closed_throttle_torque(w_e));
     const double p_eng = dl.supply(t_e * w_e, true, b);
     if (delivers) t_e = p_eng / w_e;
     double fuel = 0.0;
-    if (is_running(cmd.mode) && w_e > 0.0) fuel = running_engine_fuel(engine, cold_start, s, ctx, w_e, t_e, b.events).fuel_W;
+    if (is_running(cmd.mode) && w_e > 0.0)
+      fuel = running_engine_fuel(engine, cold_start, s, ctx, w_e, t_e, engine_events_of(io.own)).fuel_W;
     else rest_engine(cold_start, s, ctx);
     book_engine(b, fuel, p_eng);
     auto& g = io.signals;
@@ -161,6 +164,13 @@ struct engine_generator_source {
       (double, mg1_elec_W)
     );
   };
+  struct book_type {
+    BOOST_HANA_DEFINE_STRUCT(book_type,
+      (part_edge, map_edge),           ///< the engine's fuel look-up held at the map's edge
+      (part_count, on),                ///< running
+      (part_edge, generator_map_edge)  ///< MG1's efficiency look-up outside its map
+    );
+  };
 
   void validate() const {
     auto fail = [](const char* f, double v) {
@@ -208,8 +218,8 @@ struct engine_generator_source {
       p_eng = delivered;
       t_e = p_eng / w_e;
     }
-    b.events.motor_map_outside = b.events.motor_map_outside || m1.outside_map;
-    const double fuel = on ? running_engine_fuel(engine, cold_start, s, ctx, w_e, t_e, b.events).fuel_W : 0.0;
+    io.own.generator_map_edge.raise_if(m1.outside_map);
+    const double fuel = on ? running_engine_fuel(engine, cold_start, s, ctx, w_e, t_e, engine_events_of(io.own)).fuel_W : 0.0;
     HEVSIM_LOSS(m1.electrical_W - m1.mechanical_W, m1.mechanical_W);
     book_engine(b, fuel, p_eng);
     // In series the crankshaft's power goes into MG1: its loss is what it does not put on the bus.

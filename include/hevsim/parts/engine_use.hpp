@@ -6,6 +6,8 @@
 /// and book fuel, engine loss and crankshaft power. Also the motor that
 /// takes the rest of a shaft's demand within its envelope, leaving what it
 /// cannot meet at the wheels.
+#include <boost/hana/define_struct.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -22,15 +24,37 @@ struct engine_run_state {
   double warmth = 0.0;  ///< warm-up models: 0 at the cold start's ambient, 1 warm
 };
 
+/// The events running_engine_fuel raises, which every part that holds an
+/// engine declares in its book (as `map_edge` and `on`, or with the
+/// engine's name in front where the part holds other components; the
+/// full-load limit, `torque_limit`, is within_full_load's).
+struct engine_events {
+  part_edge& map_edge;  ///< the fuel look-up held at the map's edge
+  part_count& on;       ///< running (fuel, or idling)
+};
+/// The book of a part whose only component with events is its engine.
+struct engine_book {
+  BOOST_HANA_DEFINE_STRUCT(engine_book,
+    (part_limit, torque_limit),  ///< demand above the full-load torque; excess N·m
+    (part_edge, map_edge),       ///< the fuel look-up held at the map's edge
+    (part_count, on)             ///< running
+  );
+};
+
+/// `engine_events` of a book with the plain member names.
+template <class Book>
+[[nodiscard]] engine_events engine_events_of(Book& own) noexcept {
+  return {own.map_edge, own.on};
+}
+
 /// A torque demand held at the engine's full-load curve at `speed_rad_s`;
-/// a demand above it raises engine_torque_limited with its excess.
+/// a demand above it raises `torque_limit` with its excess, N·m.
 template <class Engine>
 [[nodiscard]] double within_full_load(const Engine& engine, double speed_rad_s, double torque_Nm,
-                                      step_events& ev) noexcept {
+                                      part_limit& torque_limit) noexcept {
   const double t_max = engine.max_torque(speed_rad_s);
   if (torque_Nm <= t_max) return torque_Nm;
-  ev.engine_torque_limited = true;
-  ev.engine_torque_excess_Nm = torque_Nm - t_max;
+  torque_limit.raise(torque_Nm - t_max);
   return t_max;
 }
 
@@ -40,11 +64,11 @@ template <class Engine>
 /// warm-up model the map's fuel for T plus the extra friction of its warmth
 /// (the friction burnt at the map's own efficiency; the crankshaft still
 /// delivers T, so it is booked as engine loss) while the fuel's heat warms
-/// it. Advances the running time and raises engine_on and the map-edge event.
+/// it. Advances the running time and raises `on` and the map-edge event.
 template <class Engine, EngineColdStart ColdStart>
 [[nodiscard]] engine_fuel running_engine_fuel(const Engine& engine, const ColdStart& cold_start, engine_run_state& s,
                                               const step_context& ctx, double speed_rad_s, double torque_Nm,
-                                              step_events& ev) noexcept {
+                                              const engine_events& ev) noexcept {
   engine_fuel ef = engine.fuel(speed_rad_s, torque_Nm);
   if constexpr (WarmUpModel<ColdStart>) {
     if (ctx.cycle.cold_start && s.warmth < 1.0) {
@@ -54,9 +78,9 @@ template <class Engine, EngineColdStart ColdStart>
   } else {
     if (ctx.cycle.cold_start) ef.fuel_W *= cold_start.factor(s.engine_run_s);
   }
-  ev.engine_map_clamped = ef.outside_map;
+  ev.map_edge.raise_if(ef.outside_map);
   s.engine_run_s += ctx.dt_s;
-  ev.engine_on = true;
+  ev.on.raise();
   return ef;
 }
 
@@ -71,8 +95,8 @@ void rest_engine(const ColdStart& cold_start, engine_run_state& s, const step_co
 inline void book_engine(step_book& b, double fuel_W, double crank_W) noexcept {
   HEVSIM_LOSS(fuel_W - crank_W, fuel_W);
   b.flows.sources.fuel += fuel_W;
-  b.flows.sinks.engine_loss += fuel_W - crank_W;
-  b.crank_W += crank_W;
+  b.flows.sinks.fuel_converter_loss += fuel_W - crank_W;
+  b.fuel_converter_W += crank_W;
 }
 
 /// Records an engine's operating point in a part's signals, which name it
@@ -93,15 +117,15 @@ void record_engine(Signals& g, double speed_rad_s, double torque_Nm, double cran
 /// `cut_other`); what the shaft then still cannot carry
 /// is left at the wheels (limit_at_wheels, which updates `in`); a rest of
 /// round-off (1e-9 of the shaft's power) is the machine's, a larger one is
-/// booked at the shaft. Returns the machine's torque.
+/// booked at the shaft. Raises the machine's `torque_limit` (excess N·m)
+/// beyond the envelope. Returns the machine's torque.
 template <class Driveline>
 double rest_within_envelope(Driveline& dl, shaft& in, double& other_W, bool cut_other, double w_m, double t_lo,
-                            double t_hi, step_book& b) noexcept {
+                            double t_hi, step_book& b, part_limit& torque_limit) noexcept {
   double t_m = (in.power_W - other_W) / w_m;
   if (t_m <= t_hi && t_m >= t_lo) return t_m;
   const double t_lim = t_m > t_hi ? t_hi : t_lo;
-  b.events.motor_torque_limited = true;
-  b.events.motor_torque_excess_Nm = std::abs(t_m - t_lim);
+  torque_limit.raise(std::abs(t_m - t_lim));
   if (cut_other) {
     if (t_m < t_lo && other_W > 0.0) other_W = std::max(0.0, in.power_W - t_lo * w_m);
     // An engine's overrun (fuel cut, motored) that brakes the shaft harder

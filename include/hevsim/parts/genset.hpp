@@ -27,6 +27,8 @@ struct genset {
   Generator generator{};
   ColdStart cold_start{};
 
+  using book_type = engine_book;
+
   struct signals_type {
     BOOST_HANA_DEFINE_STRUCT(signals_type,
       (double, mode),          ///< engine_mode: 0 off, 1 idle, 2 deliver
@@ -48,15 +50,15 @@ struct genset {
     double w_e = 0.0, t_e = 0.0, fuel = 0.0;
     if (cmd.mode == engine_mode::deliver) {
       w_e = cmd.speed_rad_s;
-      t_e = within_full_load(engine, w_e, cmd.power_W / w_e, b.events);  // the set point held at full load
-      fuel = running_engine_fuel(engine, cold_start, s, ctx, w_e, t_e, b.events).fuel_W;
+      t_e = within_full_load(engine, w_e, cmd.power_W / w_e, io.own.torque_limit);  // the set point held at full load
+      fuel = running_engine_fuel(engine, cold_start, s, ctx, w_e, t_e, engine_events_of(io.own)).fuel_W;
     } else if (cmd.mode == engine_mode::idle) {
       // The map's no-load fuel at idle (below its torque axis by design: no map edge counted).
       w_e = engine.idle_speed();
       fuel = engine.fuel(w_e, 0.0).fuel_W;
       if (ctx.cycle.cold_start) fuel *= cold_start.factor(s.engine_run_s);
       s.engine_run_s += ctx.dt_s;
-      b.events.engine_on = true;
+      io.own.on.raise();
     }
     const double p_eng = t_e * w_e;
     const double gen = p_eng * generator.efficiency();

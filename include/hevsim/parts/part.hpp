@@ -61,8 +61,8 @@ struct shaft {
 struct step_book {
   energy_accounts flows{};
   step_events events{};
-  double crank_W = 0.0;             ///< engine crankshaft power (mean engine efficiency)
-  double motor_electrical_W = 0.0;  ///< net electrical power into the traction machine(s)
+  double fuel_converter_W = 0.0;    ///< an engine's crankshaft power (the mean fuel-converter efficiency)
+  double machine_electrical_W = 0.0;  ///< net electrical power into the electric machines
 };
 
 /// The second law for one part's booked loss: >= 0 up to round-off.

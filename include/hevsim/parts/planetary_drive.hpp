@@ -62,6 +62,21 @@ struct planetary_drive {
       (double, planetary_check_W)  ///< Ps + Pc + Pr − loss: 0 up to round-off
     );
   };
+  struct book_type {
+    BOOST_HANA_DEFINE_STRUCT(book_type,
+      (part_edge, engine_map_edge),     ///< the engine's fuel look-up held at the map's edge
+      (part_count, engine_on),          ///< the engine running
+      (part_limit, engine_speed),       ///< the engine outside [idle, its top speed]
+      (part_edge, mg1_map_edge),        ///< MG1's efficiency look-up outside its map
+      (part_limit, mg1_speed),          ///< MG1 (the sun) beyond its speed limit
+      (part_limit, mg2_torque_limit),   ///< MG2 asked beyond its envelope; excess N·m
+      (part_edge, mg2_map_edge),        ///< MG2's efficiency look-up outside its map
+      (part_limit, mg2_speed),          ///< MG2 (the ring) beyond its top speed
+      (part_count, mode_zev),           ///< the engine off
+      (part_count, mode_battery_assist),  ///< the engine on, the pack discharging
+      (part_count, mode_load_levelling)   ///< the engine on, the pack charging or idle
+    );
+  };
 
   void validate() const {
     planetary.validate();
@@ -112,8 +127,7 @@ struct planetary_drive {
     if (ctx.moving) {
       const auto [t_lo, t_hi] = envelope_of(mg2, w_r);
       if (t_m > t_hi || t_m < t_lo) {
-        b.events.motor_torque_limited = true;
-        b.events.motor_torque_excess_Nm = t_m > t_hi ? t_m - t_hi : t_lo - t_m;
+        io.own.mg2_torque_limit.raise(t_m > t_hi ? t_m - t_hi : t_lo - t_m);
         const double t_lim = t_m > t_hi ? t_hi : t_lo;
         const double achievable = (t_lim - split.ring_Nm) * w_r;  // ring power with MG2 at its limit
         if (achievable * v.ring_W > 0.0 && std::abs(achievable) < std::abs(v.ring_W))
@@ -126,13 +140,16 @@ struct planetary_drive {
     }
     const motor_point m2 = ctx.moving ? mg2.run(w_r, t_m) : motor_point{0, 0, 0, 0, false, false};
     const motor_point m1 = on ? mg1.run(w_s, split.sun_Nm) : motor_point{0, 0, 0, 0, false, false};
-    b.events.motor_map_outside = b.events.motor_map_outside || m2.outside_map || m1.outside_map;
+    io.own.mg2_map_edge.raise_if(m2.outside_map);
+    io.own.mg1_map_edge.raise_if(m1.outside_map);
 
-    const double fuel = on ? running_engine_fuel(engine, cold_start, s, ctx, w_e, t_e, b.events).fuel_W : 0.0;
+    const double fuel =
+        on ? running_engine_fuel(engine, cold_start, s, ctx, w_e, t_e, {io.own.engine_map_edge, io.own.engine_on}).fuel_W
+           : 0.0;
     if (!on) rest_engine(cold_start, s, ctx);  // a warm-up model cools while the engine is off
-    b.events.engine_speed_violation = on && (w_e > engine_max_speed_rad_s || w_e < engine.idle_speed());
-    b.events.mg1_speed_violation = std::abs(w_s) > mg1_max_speed_rad_s * (1.0 + 1e-9);  // held at the limit is not over it
-    b.events.mg2_speed_violation = w_r > mg2.max_speed();
+    io.own.engine_speed.raise_if(on && (w_e > engine_max_speed_rad_s || w_e < engine.idle_speed()));
+    io.own.mg1_speed.raise_if(std::abs(w_s) > mg1_max_speed_rad_s * (1.0 + 1e-9));  // held at the limit is not over it
+    io.own.mg2_speed.raise_if(w_r > mg2.max_speed());
 
     const double gear_loss = pg.loss_W(t_e, w_e, w_r);
     HEVSIM_LOSS(gear_loss, p_eng);
@@ -141,8 +158,8 @@ struct planetary_drive {
     book_engine(b, fuel, p_eng);
     b.flows.sinks.gearbox += gear_loss;
     b.flows.sinks.generator_loss += m1.electrical_W - m1.mechanical_W;
-    b.flows.sinks.motor_loss += m2.electrical_W - m2.mechanical_W;
-    b.motor_electrical_W += m2.electrical_W + m1.electrical_W;
+    b.flows.sinks.machine_loss += m2.electrical_W - m2.mechanical_W;
+    b.machine_electrical_W += m2.electrical_W + m1.electrical_W;
 
     auto& g = io.signals;
     record_engine(g, w_e, t_e, p_eng, fuel);
@@ -160,12 +177,14 @@ struct planetary_drive {
 
   /// After the bus has settled: the step's mode (the pack's sign decides it).
   void settled(double battery_terminal_W, part_io<planetary_drive> io) const noexcept {
-    const bool on = io.book.events.engine_on;
+    const bool on = io.own.engine_on.hit;
     const split_mode_kind m = !on                       ? split_mode_kind::zev
                               : battery_terminal_W > 0.0 ? split_mode_kind::battery_assist
                                                          : split_mode_kind::load_levelling;
     io.signals.mode = static_cast<double>(m);
-    io.book.events.split_mode = static_cast<int>(m);
+    io.own.mode_zev.raise_if(m == split_mode_kind::zev);
+    io.own.mode_battery_assist.raise_if(m == split_mode_kind::battery_assist);
+    io.own.mode_load_levelling.raise_if(m == split_mode_kind::load_levelling);
   }
 };
 

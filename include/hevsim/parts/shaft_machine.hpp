@@ -53,7 +53,9 @@ struct shaft_machine {
   };
   struct book_type {
     BOOST_HANA_DEFINE_STRUCT(book_type,
-      (part_sink, gear)  ///< loss in its belt or gear, W
+      (part_sink, gear),           ///< loss in its belt or gear, W
+      (part_limit, torque_limit),  ///< a torque asked beyond its envelope; excess N·m at the machine
+      (part_edge, map_edge)        ///< its efficiency look-up outside the map
     );
   };
 
@@ -64,7 +66,7 @@ struct shaft_machine {
     double torque_Nm = 0.0;
     double shaft_W = 0.0;        ///< put on the shaft, W
     motor_point point{0, 0, 0, 0, false, false};
-    double excess_Nm = 0.0;      ///< a commanded torque beyond the envelope
+    double excess_Nm = 0.0;      ///< a torque asked beyond the envelope (commanded, or the rest it balances), N·m
   };
 
   void validate() const {
@@ -137,8 +139,10 @@ struct shaft_machine {
     if (turning(ctx, demand) || (demand.speed_rad_s > 0.0 && supply_W != 0.0)) {
       const torque_envelope e = envelope_of(machine, f.speed_rad_s);
       // The envelope as the shaft sees it through the gear, as a torque at the machine's speed.
+      part_limit limited;
       const double t_shaft = rest_within_envelope(dl, demand, supply_W, cut_supply, f.speed_rad_s,
-                                                  e.min_Nm / gear_efficiency, e.max_Nm * gear_efficiency, b);
+                                                  e.min_Nm / gear_efficiency, e.max_Nm * gear_efficiency, b, limited);
+      if (limited.hit) f.excess_Nm = limited.excess;
       f.torque_Nm = t_shaft >= 0.0 ? t_shaft / gear_efficiency : t_shaft * gear_efficiency;
       f.shaft_W = t_shaft * f.speed_rad_s;
       f.point = machine.run(f.speed_rad_s, f.torque_Nm);
@@ -156,17 +160,14 @@ struct shaft_machine {
 
   void book(const flow_type& f, part_io<shaft_machine> io) const noexcept {
     auto& b = io.book;
-    if (f.excess_Nm > 0.0) {
-      b.events.motor_torque_limited = true;
-      b.events.motor_torque_excess_Nm = std::max(b.events.motor_torque_excess_Nm, f.excess_Nm);
-    }
-    b.events.motor_map_outside = b.events.motor_map_outside || f.point.outside_map;
-    const double motor_loss = f.point.electrical_W - f.point.mechanical_W;
+    io.own.torque_limit.raise_if(f.excess_Nm > 0.0, f.excess_Nm);
+    io.own.map_edge.raise_if(f.point.outside_map);
+    const double machine_loss = f.point.electrical_W - f.point.mechanical_W;
     const double gear_loss = f.torque_Nm * f.speed_rad_s - f.shaft_W;
-    HEVSIM_LOSS(motor_loss, f.point.mechanical_W);
+    HEVSIM_LOSS(machine_loss, f.point.mechanical_W);
     HEVSIM_LOSS(gear_loss, f.shaft_W);
-    b.flows.sinks.motor_loss += motor_loss;
-    b.motor_electrical_W += f.point.electrical_W;
+    b.flows.sinks.machine_loss += machine_loss;
+    b.machine_electrical_W += f.point.electrical_W;
     io.own.gear.W += gear_loss;
     io.signals.speed_rad_s = f.speed_rad_s;
     io.signals.torque_Nm = f.torque_Nm;

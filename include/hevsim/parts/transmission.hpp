@@ -20,11 +20,11 @@
 namespace hevsim::parts {
 
 /// The gear `shift` picks for the wheel-side demand `out`, noted in `s`
-/// (and its shift counted). The schedule sees the drive's machine and the
+/// (and its shift counted in `ev`, the part's book). The schedule sees the drive's machine and the
 /// load the drive hangs on its own shaft (a conventional car's accessories).
 template <Gearbox G, class Shift, class DriveT>
 std::size_t select_gear(const G& gearbox, const Shift& shift, const step_context& ctx, gear_state& s,
-                        const shaft& out, const DriveT& drive, step_events& ev) noexcept {
+                        const shaft& out, const DriveT& drive, const shift_events& ev) noexcept {
   std::size_t g = 1;
   if (ctx.moving) {
     double shaft_load_W = 0.0;
@@ -83,6 +83,12 @@ struct stepped_transmission {
       (double, input_rad_s)  ///< gearbox input-shaft speed
     );
   };
+  struct book_type {
+    BOOST_HANA_DEFINE_STRUCT(book_type,
+      (part_count, shifts),          ///< gear changes
+      (part_count, shift_reversals)  ///< changes that undo one made within 3 s
+    );
+  };
 
   /// One solve: the input-shaft demand and the two stages' losses.
   struct flow_type {
@@ -97,7 +103,8 @@ struct stepped_transmission {
   template <class DriveT>
   void select(const step_context& ctx, state_type& s, const shaft& out, const DriveT& drive,
               part_io<stepped_transmission> io) const noexcept {
-    io.signals.gear = static_cast<double>(select_gear(gearbox, shift, ctx, s, out, drive, io.book.events));
+    io.signals.gear = static_cast<double>(
+        select_gear(gearbox, shift, ctx, s, out, drive, {io.own.shifts, io.own.shift_reversals}));
   }
 
   /// Carries a wheel-side demand to the input shaft (pure: a drive may ask
@@ -191,8 +198,10 @@ struct geared_transmission {
   };
   struct book_type {
     BOOST_HANA_DEFINE_STRUCT(book_type,
-      (part_sink, converter),   ///< slip loss in the converter's fluid
-      (part_count, converter_open)  ///< steps driven through an open converter
+      (part_sink, converter),         ///< slip loss in the converter's fluid
+      (part_count, converter_open),   ///< steps driven through an open converter
+      (part_count, shifts),           ///< gear changes
+      (part_count, shift_reversals)   ///< changes that undo one made within 3 s
     );
   };
 
@@ -217,7 +226,8 @@ struct geared_transmission {
   template <class DriveT>
   void select(const step_context& ctx, state_type& s, const shaft& out, const DriveT& drive,
               part_io<geared_transmission> io) const noexcept {
-    io.signals.gear = static_cast<double>(select_gear(gearbox, shift, ctx, s, out, drive, io.book.events));
+    io.signals.gear = static_cast<double>(
+        select_gear(gearbox, shift, ctx, s, out, drive, {io.own.shifts, io.own.shift_reversals}));
   }
 
   [[nodiscard]] flow_type solve(const step_context& ctx, const state_type& s, const shaft& out) const noexcept {
@@ -348,6 +358,13 @@ struct cvt_transmission {
       (double, input_rad_s)
     );
   };
+  struct book_type {
+    BOOST_HANA_DEFINE_STRUCT(book_type,
+      (part_limit, ratio_limit),     ///< the policy wanted a ratio outside the belt's range
+      (part_edge, map_edge),         ///< the loss look-up held at the map's edge
+      (part_count, not_converged)    ///< the loss iteration hit its cap
+    );
+  };
 
   struct flow_type {
     shaft in;
@@ -363,7 +380,7 @@ struct cvt_transmission {
       double shaft_load_W = 0.0;
       if constexpr (requires { drive.shaft_load_W(ctx); }) shaft_load_W = drive.shaft_load_W(ctx);
       const auto choice = policy.select(cvt, out.speed_rad_s, std::max(out.power_W, 0.0) / 0.9 + shaft_load_W);
-      io.book.events.cvt_ratio_limited = choice.limited;
+      io.own.ratio_limit.raise_if(choice.limited);
       s.ratio = choice.ratio;
     }
     io.signals.ratio = s.ratio;
@@ -386,8 +403,8 @@ struct cvt_transmission {
   void book(const flow_type& f, part_io<cvt_transmission> io) const noexcept {
     HEVSIM_LOSS(f.loss_W, f.in.power_W);
     io.book.flows.sinks.gearbox += f.loss_W;  // the CVT map includes its final drive
-    io.book.events.cvt_not_converged = io.book.events.cvt_not_converged || f.not_converged;
-    io.book.events.cvt_map_outside = io.book.events.cvt_map_outside || f.outside_map;
+    io.own.not_converged.raise_if(f.not_converged);
+    io.own.map_edge.raise_if(f.outside_map);
     io.signals.input_rad_s = f.in.speed_rad_s;
   }
 };

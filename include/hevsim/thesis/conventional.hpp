@@ -7,12 +7,16 @@
 /// thesis-model.md §4.1/§4.3/§5.1), defects included, so that its numbers
 /// can be compared with the thesis's. The hevsim default is a composition
 /// of parts, `conventional_vehicle` (powertrains/conventional.hpp).
+#include <boost/hana/at.hpp>
 #include <boost/hana/define_struct.hpp>
+#include <boost/hana/tuple.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <hevsim/components/cold_start.hpp>
@@ -29,6 +33,7 @@
 #include <hevsim/core/road_load.hpp>
 #include <hevsim/core/units.hpp>
 #include <hevsim/powertrains/conventional.hpp>
+#include <hevsim/thesis/events.hpp>
 
 namespace hevsim {
 
@@ -51,12 +56,19 @@ struct conventional_point {
 /// Everything one conventional step reports. `point` is left unset by
 /// default construction: a rule set that sets every signal saves zeroing it
 /// each step (the largest single cost of a step once inlined); one that does
-/// not value-initializes the output, `conventional_output out{}`.
+/// not value-initializes the output, `conventional_output out{}`. The
+/// engine's and the transmission's events are their books
+/// (`TransmissionBook`: thesis_events::gearbox_book or cvt_book).
+template <class TransmissionBook>
 struct conventional_output {
   conventional_point point;
   energy_accounts flows{};  ///< W
   step_events events{};
-  double crank_W = 0.0;
+  double fuel_converter_W = 0.0;
+  boost::hana::tuple<thesis_events::engine_book, TransmissionBook> parts{};
+  static constexpr std::array<const char*, 2> part_book_names() noexcept { return {"engine", TransmissionBook::name}; }
+  [[nodiscard]] thesis_events::engine_book& engine_events() noexcept { return boost::hana::at_c<0>(parts); }
+  [[nodiscard]] TransmissionBook& transmission_events() noexcept { return boost::hana::at_c<1>(parts); }
 };
 
 /// Persistent state of a conventional vehicle between steps.
@@ -84,8 +96,8 @@ struct thesis_conventional_rules {
   double cold_start_steps = 240.0;    ///< cold-start factor (2 − i/240) for i < 240
 
   template <class PT>
-  conventional_output step(const PT& pt, conventional_state& s, const drive_cycle& c, std::size_t k) const noexcept {
-    conventional_output out{};  // the first sample returns before most signals are set
+  typename PT::output_type step(const PT& pt, conventional_state& s, const drive_cycle& c, std::size_t k) const noexcept {
+    typename PT::output_type out{};  // the first sample returns before most signals are set
     const road_demand d = road_load<typename PT::acceleration>(pt.body(), c, k);
     out.point.accel_mps2 = d.accel_mps2;
     out.point.wheel_W = d.wheel_W();
@@ -113,7 +125,7 @@ struct thesis_conventional_rules {
         loss = p_t * (1.0 - eta_gear * eta_fd);
         loss_fd = p_t * (1.0 - eta_fd);
       }  // at rest: first gear, no input speed, no loss
-      note_gear(s, gear, c.dt_s, out.events);
+      note_gear(s, gear, c.dt_s, out.transmission_events().events());
       shown_ratio = static_cast<double>(gear);
     } else {
       // CVT (§4.4): loss from the map, 3 iterations from 150 W at the old
@@ -128,7 +140,7 @@ struct thesis_conventional_rules {
         auto iterate3 = [&] {
           for (int it = 0; it < 3; ++it) {
             const double t_in = (loss + p_t) / w_old;
-            out.events.cvt_map_outside = out.events.cvt_map_outside || gb.efficiency(r_old, t_in, w_old).outside;
+            out.transmission_events().map_edge.raise_if(gb.efficiency(r_old, t_in, w_old).outside);
             loss = gb.loss_W(r_old, t_in, w_old);
           }
         };
@@ -151,8 +163,9 @@ struct thesis_conventional_rules {
     }
     out.events.thesis_fallback = out.events.thesis_fallback || look.flag != thesis_lookup_flag::none;
     const auto& map = pt.engine().data();
-    out.events.engine_map_clamped = torque > map.torque_Nm[map.torque_Nm.size() - 1] ||
-                                    w_e > map.speed_rad_s[map.speed_rad_s.size() - 1] || w_e < map.speed_rad_s[0];
+    out.engine_events().map_edge.raise_if(torque > map.torque_Nm[map.torque_Nm.size() - 1] ||
+                                          w_e > map.speed_rad_s[map.speed_rad_s.size() - 1] ||
+                                          w_e < map.speed_rad_s[0]);
     const double p_e = p_t + loss;
     double p_f = p_e / look.efficiency;
 
@@ -163,8 +176,8 @@ struct thesis_conventional_rules {
     s.previous_loss_W = loss;
 
     out.events.fuel_free_output = p_f == 0.0 && p_e > 0.0;
-    out.events.engine_on = p_f > 0.0;
-    out.crank_W = p_e;
+    out.engine_events().on.raise_if(p_f > 0.0);
+    out.fuel_converter_W = p_e;
     out.point.gear = shown_ratio;
     out.point.gearbox_in_rad_s = w_in;
     out.point.engine_rad_s = w_e;
@@ -178,7 +191,7 @@ struct thesis_conventional_rules {
     f.sources.fuel = p_f;
     book_road_load(f, d);
     f.sinks.brakes = brakes;
-    f.sinks.engine_loss = p_f - p_e;
+    f.sinks.fuel_converter_loss = p_f - p_e;
     f.sinks.final_drive = loss_fd;  // the CVT map includes its final drive
     f.sinks.gearbox = loss - loss_fd;
     f.sinks.accessories = acc;
@@ -196,7 +209,8 @@ class conventional {
   using engine_type = Engine;
   using gearbox_type = G;
   using state_type = conventional_state;
-  using output_type = conventional_output;
+  using output_type =
+      conventional_output<std::conditional_t<Gearbox<G>, thesis_events::gearbox_book, thesis_events::cvt_book>>;
   using acceleration = Accel;
 
   struct params {

@@ -10,9 +10,12 @@
 /// balance, as in the original (its energy is reported beside it). The
 /// default parallel hybrid is a composition of parts, `parallel_hybrid`
 /// (powertrains/parallel.hpp).
+#include <boost/hana/at.hpp>
 #include <boost/hana/define_struct.hpp>
+#include <boost/hana/tuple.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -33,6 +36,7 @@
 #include <hevsim/core/units.hpp>
 #include <hevsim/powertrains/parallel.hpp>
 #include <hevsim/thesis/electric_bus.hpp>
+#include <hevsim/thesis/events.hpp>
 #include <hevsim/thesis/hybrid_base.hpp>
 
 namespace hevsim {
@@ -65,9 +69,14 @@ struct parallel_output {
   parallel_point point{};
   energy_accounts flows{};
   step_events events{};
-  double crank_W = 0.0;
-  double motor_electrical_W = 0.0;
+  double fuel_converter_W = 0.0;
+  double machine_electrical_W = 0.0;
   double unbooked_clutch_slip_W = 0.0;  ///< thesis rules: slip the original kept out of the balance
+  boost::hana::tuple<thesis_events::engine_book, thesis_events::gearbox_book, thesis_events::motor_book> parts{};
+  static constexpr std::array<const char*, 3> part_book_names() noexcept { return {"engine", "gearbox", "motor"}; }
+  [[nodiscard]] thesis_events::engine_book& engine_events() noexcept { return boost::hana::at_c<0>(parts); }
+  [[nodiscard]] thesis_events::gearbox_book& gearbox_events() noexcept { return boost::hana::at_c<1>(parts); }
+  [[nodiscard]] thesis_events::motor_book& motor_events() noexcept { return boost::hana::at_c<2>(parts); }
 };
 
 struct parallel_state {
@@ -135,7 +144,7 @@ struct thesis_parallel_rules {
       w_in = gb.input_speed(gear, d.wheel_speed);
       eta = gb.gear_efficiency(gear, w_in) * gb.final_drive_efficiency;
     }
-    note_gear(s.drive, gear, c.dt_s, out.events);
+    note_gear(s.drive, gear, c.dt_s, out.gearbox_events().events());
     const double loss = d.wheel_speed >= 0.01 ? std::abs(p_t) * (1.0 - eta) : 0.0;
     double w_m = w_in * cm.motor_ratio;
     const double w_m_min = cm.min_shaft_speed_rad_s * cm.motor_ratio;
@@ -149,8 +158,8 @@ struct thesis_parallel_rules {
     const double p_m = p_t - p_eng + loss;
     const double t_m = p_m / w_m;
     const motor_point mp = pt.motor().template run<motor_model::thesis>(w_m, t_m);
-    out.events.motor_map_outside = mp.outside_map;
-    out.events.motor_efficiency_clipped = mp.clipped;
+    out.motor_events().map_edge.raise_if(mp.outside_map);
+    out.motor_events().efficiency_clipped.raise_if(mp.clipped);
 
     // Engine on the same shaft.
     const double w_e = w_m / cm.motor_ratio;
@@ -170,9 +179,9 @@ struct thesis_parallel_rules {
     book_bus(pt.battery(), s.battery, mp.electrical_W, acc, 0.0, c.dt_s, out);
     pt.controller().update(s.control, s.battery.soc);
 
-    out.events.engine_on = fuel > 0.0;
-    out.crank_W = p_eng;
-    out.motor_electrical_W = mp.electrical_W;
+    out.engine_events().on.raise_if(fuel > 0.0);
+    out.fuel_converter_W = p_eng;
+    out.machine_electrical_W = mp.electrical_W;
     auto& p = out.point;
     p.gear = static_cast<double>(gear);
     p.shaft_rad_s = w_e;
@@ -192,8 +201,8 @@ struct thesis_parallel_rules {
     f.sources.fuel = fuel;
     book_road_load(f, d);
     f.sinks.brakes += brakes;
-    f.sinks.engine_loss = fuel - p_eng;
-    f.sinks.motor_loss = mp.electrical_W - mp.mechanical_W;
+    f.sinks.fuel_converter_loss = fuel - p_eng;
+    f.sinks.machine_loss = mp.electrical_W - mp.mechanical_W;
     f.sinks.gearbox = mp.mechanical_W + p_eng - p_t;  // = the loss while moving
     f.sinks.accessories = acc;
     return out;

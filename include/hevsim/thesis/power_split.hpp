@@ -13,7 +13,9 @@
 /// motors), books them as negative losses and counts them. The default
 /// power split is a composition of parts, `power_split_hybrid`
 /// (powertrains/power_split.hpp).
+#include <boost/hana/at.hpp>
 #include <boost/hana/define_struct.hpp>
+#include <boost/hana/tuple.hpp>
 
 #include <algorithm>
 #include <array>
@@ -36,6 +38,7 @@
 #include <hevsim/core/units.hpp>
 #include <hevsim/powertrains/power_split.hpp>
 #include <hevsim/thesis/electric_bus.hpp>
+#include <hevsim/thesis/events.hpp>
 #include <hevsim/thesis/hybrid_base.hpp>
 
 namespace hevsim {
@@ -71,8 +74,13 @@ struct power_split_output {
   power_split_point point{};
   energy_accounts flows{};
   step_events events{};
-  double crank_W = 0.0;
-  double motor_electrical_W = 0.0;  ///< MG2 + MG1 electrical (thesis Wh/mi basis)
+  double fuel_converter_W = 0.0;
+  double machine_electrical_W = 0.0;  ///< MG2 + MG1 electrical (thesis Wh/mi basis)
+  boost::hana::tuple<thesis_events::engine_book, thesis_events::motor_book, thesis_events::split_book> parts{};
+  static constexpr std::array<const char*, 3> part_book_names() noexcept { return {"engine", "mg2", "split"}; }
+  [[nodiscard]] thesis_events::engine_book& engine_events() noexcept { return boost::hana::at_c<0>(parts); }
+  [[nodiscard]] thesis_events::motor_book& motor_events() noexcept { return boost::hana::at_c<1>(parts); }
+  [[nodiscard]] thesis_events::split_book& split_events() noexcept { return boost::hana::at_c<2>(parts); }
 };
 
 struct power_split_state {
@@ -170,8 +178,8 @@ struct thesis_power_split_rules {
     const motor_point mp = pt.motor().template run<motor_model::thesis>(w_r, t_m);  // |Tm| unclipped
     const double eta_m = mp.efficiency;
     const double pe_m = p_m >= 0.0 ? p_m / eta_m : p_m * eta_m;  // §9 item 2 corrected
-    out.events.motor_map_outside = mp.outside_map;
-    out.events.motor_efficiency_clipped = mp.clipped;
+    out.motor_events().map_edge.raise_if(mp.outside_map);
+    out.motor_events().efficiency_clipped.raise_if(mp.clipped);
 
     // 6. Engine efficiency ×1.05, at least 0.005.
     double fuel = 0.0;
@@ -196,13 +204,16 @@ struct thesis_power_split_rules {
                             : b.terminal_W > 0.0 ? split_mode::battery_assist
                                                  : split_mode::load_levelling;
     out.point.mode = static_cast<double>(mode);
-    out.events.split_mode = static_cast<int>(mode);
-    out.events.engine_on = fuel > 0.0;
-    out.events.engine_speed_violation = p_eng > 0.0 && w_e > cm.engine_max_speed_rad_s;
-    out.events.mg1_speed_violation = std::abs(w_s) > cm.mg1_max_speed_rad_s * (1.0 + 1e-9);  // held exactly at the limit is not over it
-    out.events.mg2_speed_violation = w_r > pt.motor().max_speed();
-    out.crank_W = p_eng;
-    out.motor_electrical_W = pe_m + p_gen;
+    auto& sp = out.split_events();
+    sp.mode_zev.raise_if(mode == split_mode::zev);
+    sp.mode_battery_assist.raise_if(mode == split_mode::battery_assist);
+    sp.mode_load_levelling.raise_if(mode == split_mode::load_levelling);
+    out.engine_events().on.raise_if(fuel > 0.0);
+    sp.engine_speed.raise_if(p_eng > 0.0 && w_e > cm.engine_max_speed_rad_s);
+    sp.mg1_speed.raise_if(std::abs(w_s) > cm.mg1_max_speed_rad_s * (1.0 + 1e-9));  // held exactly at the limit is not over it
+    sp.mg2_speed.raise_if(w_r > pt.motor().max_speed());
+    out.fuel_converter_W = p_eng;
+    out.machine_electrical_W = pe_m + p_gen;
 
     auto& p = out.point;
     p.engine_rad_s = w_e;
@@ -224,10 +235,10 @@ struct thesis_power_split_rules {
     f.sources.fuel = fuel;
     book_road_load(f, d);
     f.sinks.brakes += brakes;
-    f.sinks.engine_loss = fuel - p_eng;
+    f.sinks.fuel_converter_loss = fuel - p_eng;
     f.sinks.final_drive = t_n * w_r - p_t;   // negative when regenerating: the defect
     f.sinks.generator_loss = p_gen - p_s;    // negative when MG1 motors: the defect
-    f.sinks.motor_loss = pe_m - p_m;
+    f.sinks.machine_loss = pe_m - p_m;
     f.sinks.gearbox = pg.loss_W(t_c, w_e, w_r);
     f.sinks.accessories = acc;
     out.events.energy_created_W = std::max(0.0, -f.sinks.final_drive) + std::max(0.0, -f.sinks.generator_loss);

@@ -10,9 +10,12 @@
 /// battery voltage, 3000 W idle fuel, hard-coded soak and cold start. The
 /// default series hybrid is a composition of parts, `series_hybrid`
 /// (powertrains/series.hpp).
+#include <boost/hana/at.hpp>
 #include <boost/hana/define_struct.hpp>
+#include <boost/hana/tuple.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -33,6 +36,7 @@
 #include <hevsim/core/units.hpp>
 #include <hevsim/powertrains/series.hpp>
 #include <hevsim/thesis/electric_bus.hpp>
+#include <hevsim/thesis/events.hpp>
 #include <hevsim/thesis/hybrid_base.hpp>
 
 namespace hevsim {
@@ -68,8 +72,13 @@ struct series_output {
   series_point point;
   energy_accounts flows{};
   step_events events{};
-  double crank_W = 0.0;
-  double motor_electrical_W = 0.0;
+  double fuel_converter_W = 0.0;
+  double machine_electrical_W = 0.0;
+  boost::hana::tuple<thesis_events::engine_book, thesis_events::gearbox_book, thesis_events::motor_book> parts{};
+  static constexpr std::array<const char*, 3> part_book_names() noexcept { return {"engine", "gearbox", "motor"}; }
+  [[nodiscard]] thesis_events::engine_book& engine_events() noexcept { return boost::hana::at_c<0>(parts); }
+  [[nodiscard]] thesis_events::gearbox_book& gearbox_events() noexcept { return boost::hana::at_c<1>(parts); }
+  [[nodiscard]] thesis_events::motor_book& motor_events() noexcept { return boost::hana::at_c<2>(parts); }
 };
 
 struct series_state {
@@ -142,23 +151,23 @@ struct thesis_series_rules {
       w_in = gb.input_speed(gear, d.wheel_speed);
       eta = gb.gear_efficiency(gear, w_in) * gb.final_drive_efficiency;
     }
-    note_gear(s.drive, gear, c.dt_s, out.events);
+    note_gear(s.drive, gear, c.dt_s, out.gearbox_events().events());
     const double loss = d.wheel_speed >= 0.01 ? std::abs(p_t) * (1.0 - eta) : 0.0;
     const double w_m = w_in * cm.motor_ratio;
     const double t_m = w_m < 0.01 ? 100.0 : (p_t + loss) / w_m;
     const motor_point mp = pt.motor().template run<motor_model::thesis>(w_m, t_m);
-    out.events.motor_map_outside = mp.outside_map;
-    out.events.motor_efficiency_clipped = mp.clipped;
+    out.motor_events().map_edge.raise_if(mp.outside_map);
+    out.motor_events().efficiency_clipped.raise_if(mp.clipped);
 
     // 6. Alternator and bus.
     const double gen_e = p_eng * cm.generator.efficiency();
     const battery_output b = book_bus(pt.battery(), s.battery, mp.electrical_W, acc, gen_e, c.dt_s, out);
     s.battery_V = b.terminal_V;
 
-    out.events.engine_on = fuel > 0.0;
+    out.engine_events().on.raise_if(fuel > 0.0);
     out.events.fuel_free_output = p_eng > 0.0 && fuel == 0.0;
-    out.crank_W = p_eng;
-    out.motor_electrical_W = mp.electrical_W;
+    out.fuel_converter_W = p_eng;
+    out.machine_electrical_W = mp.electrical_W;
     auto& p = out.point;
     p.gear = static_cast<double>(gear);
     p.motor_rad_s = w_m;
@@ -177,9 +186,9 @@ struct thesis_series_rules {
     f.sources.fuel = fuel;
     book_road_load(f, d);
     f.sinks.brakes += brakes;
-    f.sinks.engine_loss = fuel - p_eng;
+    f.sinks.fuel_converter_loss = fuel - p_eng;
     f.sinks.generator_loss = p_eng - gen_e;
-    f.sinks.motor_loss = mp.electrical_W - mp.mechanical_W;
+    f.sinks.machine_loss = mp.electrical_W - mp.mechanical_W;
     f.sinks.gearbox = mp.mechanical_W - p_t;  // = the thesis's loss while moving
     f.sinks.accessories = acc;
     return out;

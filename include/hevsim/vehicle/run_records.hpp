@@ -78,12 +78,12 @@ namespace hevsim::io {
   j["fuel_L"] = r.fuel_L;
   j["mpge"] = r.mpge();
   j["l_per_100km"] = r.l_per_100km();
-  j["mean_engine_efficiency"] = r.mean_engine_efficiency();
+  j["mean_fuel_converter_efficiency"] = r.mean_fuel_converter_efficiency();
   j["balance_residual"] = r.balance_residual();
   if (r.initial_soc > 0.0) {
     j["initial_soc"] = r.initial_soc;
     j["final_soc"] = r.final_soc;
-    j["motor_Wh_per_mi"] = r.motor_Wh_per_mi();
+    j["machine_Wh_per_mi"] = r.machine_Wh_per_mi();
     j["battery_Wh_per_mi"] = r.battery_Wh_per_mi();
     j["net_energy_change_ratio"] = r.net_energy_change_ratio();
   }
@@ -158,7 +158,7 @@ namespace hevsim::io {
        "unserved_share";
   run_counters c{};
   hevsim::detail::for_each_member(c, [&](const char* n, const limit_counter&) { h += std::string(",") + n + "_s"; });
-  return h + ",limits_failed";
+  return h + ",part_limits_s,limits_failed";
 }
 
 /// One row of the sweep CSV (columns as csv_header), for point `values` of the grid.
@@ -173,6 +173,12 @@ namespace hevsim::io {
          csv_number(r.balance_residual()) + "," + csv_number(unserved_share(r));
   hevsim::detail::for_each_member(r.counters,
                                   [&](const char*, const limit_counter& c) { row += "," + csv_number(c.seconds); });
+  // The parts' limits and map edges (their sets differ by vehicle): "engine.torque_limit 12; p2.map_edge 3".
+  std::string parts;
+  for (const auto& c : r.parts.counters)
+    if (c.is_limit() && c.counter.steps > 0)
+      parts += (parts.empty() ? "" : "; ") + c.name + " " + csv_number(c.counter.seconds);
+  row += "," + csv_field(parts);
   std::string failed;
   for (const auto& s : limit_failures(r)) failed += (failed.empty() ? "" : "; ") + s;
   return row + "," + csv_field(failed);

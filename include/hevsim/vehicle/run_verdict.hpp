@@ -125,27 +125,18 @@ inline constexpr double max_unserved_share = 0.02;
                                 cli_detail::short_number(soc.a.delta_soc()), "): fuel not corrected");
 }
 
-/// Whether a run counter counts a limit (as opposed to an activity: engine
-/// on, shifts, the power split's modes).
-[[nodiscard]] inline bool is_limit_counter(const std::string& name) {
-  for (const char* activity :
-       {"engine_on", "shifts", "shift_reversals", "mode_zev", "mode_battery_assist", "mode_load_levelling"})
-    if (name == activity) return false;
-  return true;
-}
-
-/// "engine_torque_limit 12 s, engine_map_clamped 3 s": every limit counter
-/// (and part limit) the run hit, with its seconds; "none" if none.
+/// "trace_missed 2 s, engine.torque_limit 12 s, engine.map_edge 3 s": every
+/// limit the run hit, the vehicle's and its parts' (limits and map edges,
+/// not activities such as `engine.on` or `gearbox.shifts`), with its
+/// seconds; "none" if none.
 [[nodiscard]] inline std::string limits_hit(const run_result& r) {
   std::string out;
   auto add = [&](const std::string& name, const limit_counter& c) {
     if (c.steps > 0) out += (out.empty() ? "" : ", ") + name + " " + cli_detail::short_number(c.seconds) + " s";
   };
-  hevsim::detail::for_each_member(r.counters, [&](const char* n, const limit_counter& c) {
-    if (is_limit_counter(n)) add(n, c);
-  });
+  hevsim::detail::for_each_member(r.counters, [&](const char* n, const limit_counter& c) { add(n, c); });
   for (const auto& c : r.parts.counters)
-    if (c.limit) add(c.name, c.counter);
+    if (c.is_limit()) add(c.name, c.counter);
   return out.empty() ? "none" : out;
 }
 
